@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.25)
+project(periodmatrix VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS ON) # gnu++20: float128 needs it
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(PM_BUILD_TESTS "Build the test suite" ON)
+option(PM_BUILD_BENCH "Build the benchmarks" ON)
+option(PM_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  set(PM_HAVE_CHOLMOD ON)
+  find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig)
+endif()
+
+include(cmake/Modules.cmake)
+
+# Modules, in pipeline order. Each is lib/<name>/*.cpp as the static library pm_<name>.
+pm_module(core)
+pm_module(mesh      DEPS core)
+pm_module(homology  DEPS core)
+pm_module(topology  DEPS core homology)
+pm_module(solve     DEPS core)
+pm_module(forms     DEPS core solve)
+pm_module(period    DEPS core solve forms)
+pm_module(reduce    DEPS core)
+pm_module(generate  DEPS core mesh)
+
+target_link_libraries(pm_core PUBLIC Eigen3::Eigen Boost::headers PkgConfig::MPFR PkgConfig::GMP quadmath)
+if(PM_HAVE_CHOLMOD)
+  # Carried by pm_core so every module sees one consistent PM_HAVE_CHOLMOD.
+  target_include_directories(pm_core PUBLIC ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(pm_core PUBLIC ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+  target_compile_definitions(pm_core PUBLIC PM_HAVE_CHOLMOD=1)
+endif()
+
+# The aggregate library other projects link: periodmatrix::periodmatrix
+add_library(periodmatrix INTERFACE)
+target_link_libraries(periodmatrix INTERFACE ${PM_MODULE_TARGETS})
+add_library(periodmatrix::periodmatrix ALIAS periodmatrix)
+
+# CLI
+file(GLOB PM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
+if(PM_APP_SOURCES)
+  add_executable(periodmatrix_cli ${PM_APP_SOURCES})
+  set_target_properties(periodmatrix_cli PROPERTIES OUTPUT_NAME periodmatrix)
+  target_link_libraries(periodmatrix_cli PRIVATE periodmatrix)
+  install(TARGETS periodmatrix_cli RUNTIME DESTINATION bin)
+endif()
+
+if(PM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PM_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/Install.cmake)

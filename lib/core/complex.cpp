@@ -1,0 +1,188 @@
+#include "core/complex.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.hpp"
+
+namespace pm {
+
+void Complex::check_invariants() const {
+  const int H = num_halfedges();
+  auto fail = [](const std::string& what, const std::string& where) {
+    throw Error(ErrorCode::internal, "complex invariant violated: " + what, where);
+  };
+  if (H % 3 != 0 || (int)he_twin.size() != H || (int)he_edge.size() != H) fail("array sizes", "");
+  for (int h = 0; h < H; ++h) {
+    if (he_vertex[h] < 0 || he_vertex[h] >= num_vertices) fail("vertex out of range", "half-edge " + std::to_string(h));
+    int e = he_edge[h];
+    if (e < 0 || e >= num_edges()) fail("edge out of range", "half-edge " + std::to_string(h));
+    int t = he_twin[h];
+    if (t >= 0) {
+      if (t >= H || t == h || he_twin[t] != h) fail("twin not involutive", "half-edge " + std::to_string(h));
+      if (he_edge[t] != e) fail("twins on different edges", "half-edge " + std::to_string(h));
+      if (tail(t) != head(h) || head(t) != tail(h)) fail("twin not reversed", "half-edge " + std::to_string(h));
+    }
+  }
+  for (int e = 0; e < num_edges(); ++e) {
+    int h = edge_halfedge[e];
+    if (h < 0 || h >= H || he_edge[h] != e) fail("edge_halfedge inconsistent", "edge " + std::to_string(e));
+  }
+}
+
+Complex build_complex(int num_vertices, const std::vector<std::array<int, 3>>& faces) {
+  Complex c;
+  c.num_vertices = num_vertices;
+  const int F = static_cast<int>(faces.size());
+  c.he_vertex.resize(3 * F);
+  c.he_twin.assign(3 * F, -1);
+  c.he_edge.assign(3 * F, -1);
+  for (int f = 0; f < F; ++f)
+    for (int i = 0; i < 3; ++i) {
+      int v = faces[f][i];
+      if (v < 0 || v >= num_vertices)
+        throw Error(ErrorCode::index_out_of_range, "vertex index out of range", "face " + std::to_string(f));
+      c.he_vertex[3 * f + i] = v;
+    }
+  // Sort half-edges by (min, max, h) so the two sides of an edge are adjacent.
+  std::vector<int> order(3 * F);
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [&](int h) {
+    int a = c.tail(h), b = c.head(h);
+    return std::pair<int, int>(std::min(a, b), std::max(a, b));
+  };
+  std::sort(order.begin(), order.end(), [&](int x, int y) {
+    auto kx = key(x), ky = key(y);
+    return kx != ky ? kx < ky : x < y;
+  });
+  std::vector<std::pair<int, int>> edges;  // (first half-edge, second or -1)
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i;
+    while (j < order.size() && key(order[j]) == key(order[i])) ++j;
+    int a = order[i];
+    if (j - i > 2) {
+      auto k = key(a);
+      throw Error(ErrorCode::non_manifold_edge, "edge shared by more than two faces",
+                  "edge (" + std::to_string(k.first) + ", " + std::to_string(k.second) + ")");
+    }
+    int b = (j - i == 2) ? order[i + 1] : -1;
+    if (b >= 0 && c.tail(a) == c.tail(b)) {
+      auto k = key(a);
+      throw Error(ErrorCode::internal, "build_complex needs consistently oriented faces",
+                  "edge (" + std::to_string(k.first) + ", " + std::to_string(k.second) + ")");
+    }
+    edges.emplace_back(a, b);
+    i = j;
+  }
+  // Number edges in order of their first half-edge, so numbering follows face order.
+  std::sort(edges.begin(), edges.end());
+  c.edge_halfedge.resize(edges.size());
+  for (size_t e = 0; e < edges.size(); ++e) {
+    auto [a, b] = edges[e];
+    c.edge_halfedge[e] = a;
+    c.he_edge[a] = static_cast<int>(e);
+    if (b >= 0) {
+      c.he_edge[b] = static_cast<int>(e);
+      c.he_twin[a] = b;
+      c.he_twin[b] = a;
+    }
+  }
+  return c;
+}
+
+std::vector<double> Surface::squared_lengths_double() const {
+  const int E = complex.num_edges();
+  if (!embedded()) return edge_sq_lengths;
+  std::vector<double> out(E);
+  for (int e = 0; e < E; ++e) {
+    const auto& p = positions[complex.edge_tail(e)];
+    const auto& q = positions[complex.edge_head(e)];
+    double s = 0;
+    for (int k = 0; k < 3; ++k) s += (p[k] - q[k]) * (p[k] - q[k]);
+    out[e] = s;
+  }
+  return out;
+}
+
+Surface restrict_to_faces(const Surface& s, const std::vector<int>& faces) {
+  const Complex& c = s.complex;
+  std::vector<int> vmap(c.num_vertices, -1), emap(c.num_edges(), -1), fmap(c.num_faces(), -1);
+  std::vector<char> vused(c.num_vertices, 0), eused(c.num_edges(), 0);
+  for (int f : faces) {
+    fmap[f] = 0;
+    for (int i = 0; i < 3; ++i) {
+      vused[c.he_vertex[3 * f + i]] = 1;
+      eused[c.he_edge[3 * f + i]] = 1;
+    }
+  }
+  int nv = 0, ne = 0, nf = 0;
+  for (int v = 0; v < c.num_vertices; ++v) if (vused[v]) vmap[v] = nv++;
+  for (int e = 0; e < c.num_edges(); ++e) if (eused[e]) emap[e] = ne++;
+  for (int f = 0; f < c.num_faces(); ++f) if (fmap[f] == 0) fmap[f] = nf++;
+  Surface r;
+  Complex& d = r.complex;
+  d.num_vertices = nv;
+  d.he_vertex.resize(3 * nf);
+  d.he_twin.assign(3 * nf, -1);
+  d.he_edge.resize(3 * nf);
+  d.edge_halfedge.assign(ne, -1);
+  auto hmap = [&](int h) { return h < 0 || fmap[h / 3] < 0 ? -1 : 3 * fmap[h / 3] + h % 3; };
+  for (int f = 0; f < c.num_faces(); ++f) {
+    if (fmap[f] < 0) continue;
+    for (int i = 0; i < 3; ++i) {
+      int h = 3 * f + i, g = 3 * fmap[f] + i;
+      d.he_vertex[g] = vmap[c.he_vertex[h]];
+      d.he_twin[g] = hmap(c.he_twin[h]);
+      d.he_edge[g] = emap[c.he_edge[h]];
+    }
+  }
+  for (int e = 0; e < c.num_edges(); ++e) {
+    if (emap[e] < 0) continue;
+    int h = c.edge_halfedge[e];
+    int g = hmap(h);
+    if (g < 0) g = hmap(c.he_twin[h]);  // canonical side was dropped: keep the other, reversing the edge
+    d.edge_halfedge[emap[e]] = g;
+  }
+  for (int v = 0; v < c.num_vertices; ++v) {
+    if (vmap[v] < 0) continue;
+    if (!s.positions.empty()) r.positions.push_back(s.positions[v]);
+    if (!s.position_text.empty()) r.position_text.push_back(s.position_text[v]);
+    if (!s.input_vertex.empty()) r.input_vertex.push_back(s.input_vertex[v]);
+  }
+  for (int e = 0; e < c.num_edges(); ++e) {
+    if (emap[e] < 0) continue;
+    if (!s.edge_sq_lengths.empty()) r.edge_sq_lengths.push_back(s.edge_sq_lengths[e]);
+    if (!s.edge_sq_length_text.empty()) r.edge_sq_length_text.push_back(s.edge_sq_length_text[e]);
+  }
+  for (int f = 0; f < c.num_faces(); ++f)
+    if (fmap[f] >= 0 && !s.input_face.empty()) r.input_face.push_back(s.input_face[f]);
+  r.notes = s.notes;
+  return r;
+}
+
+std::vector<std::vector<int>> connected_components(const Complex& c) {
+  std::vector<int> parent(c.num_vertices);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (int h = 0; h < c.num_halfedges(); ++h) {
+    int a = find(c.tail(h)), b = find(c.head(h));
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<int> comp_of_root(c.num_vertices, -1);
+  std::vector<std::vector<int>> comps;
+  for (int f = 0; f < c.num_faces(); ++f) {
+    int r = find(c.he_vertex[3 * f]);
+    if (comp_of_root[r] < 0) {
+      comp_of_root[r] = static_cast<int>(comps.size());
+      comps.emplace_back();
+    }
+    comps[comp_of_root[r]].push_back(f);
+  }
+  return comps;
+}
+
+}  // namespace pm
