@@ -22,7 +22,9 @@ void Complex::check_invariants() const {
     if (t >= 0) {
       if (t >= H || t == h || he_twin[t] != h) fail("twin not involutive", "half-edge " + std::to_string(h));
       if (he_edge[t] != e) fail("twins on different edges", "half-edge " + std::to_string(h));
-      if (tail(t) != head(h) || head(t) != tail(h)) fail("twin not reversed", "half-edge " + std::to_string(h));
+      bool reversed = tail(t) == head(h) && head(t) == tail(h);
+      bool parallel = tail(t) == tail(h) && head(t) == head(h);
+      if (!reversed && !(parallel && !orientable)) fail("twin not reversed", "half-edge " + std::to_string(h));
     }
   }
   for (int e = 0; e < num_edges(); ++e) {
@@ -31,7 +33,8 @@ void Complex::check_invariants() const {
   }
 }
 
-Complex build_complex(int num_vertices, const std::vector<std::array<int, 3>>& faces) {
+Complex build_complex(int num_vertices, const std::vector<std::array<int, 3>>& faces,
+                      bool allow_nonorientable) {
   Complex c;
   c.num_vertices = num_vertices;
   const int F = static_cast<int>(faces.size());
@@ -67,7 +70,13 @@ Complex build_complex(int num_vertices, const std::vector<std::array<int, 3>>& f
                   "edge (" + std::to_string(k.first) + ", " + std::to_string(k.second) + ")");
     }
     int b = (j - i == 2) ? order[i + 1] : -1;
-    if (b >= 0 && c.tail(a) == c.tail(b)) {
+    if (b >= 0 && c.tail(a) == c.tail(b) && c.tail(a) != c.head(a)) {
+      if (allow_nonorientable) {
+        c.orientable = false;
+        edges.emplace_back(a, b);
+        i = j;
+        continue;
+      }
       auto k = key(a);
       throw Error(ErrorCode::internal, "build_complex needs consistently oriented faces",
                   "edge (" + std::to_string(k.first) + ", " + std::to_string(k.second) + ")");

@@ -25,6 +25,9 @@ struct Complex {
   std::vector<int> he_twin;        ///< [3F] opposite half-edge, or -1 on the boundary
   std::vector<int> he_edge;        ///< [3F] edge of each half-edge
   std::vector<int> edge_halfedge;  ///< [E] canonical half-edge; fixes the edge's orientation
+  /// False when no consistent orientation exists: then some twins run parallel (same tail) rather
+  /// than reversed. Only homology accepts such complexes; everything metric requires true.
+  bool orientable = true;
 
   int num_faces() const { return static_cast<int>(he_vertex.size() / 3); }
   int num_edges() const { return static_cast<int>(edge_halfedge.size()); }
@@ -52,7 +55,10 @@ struct Complex {
 /// half-edge that meets it (in face order). Precondition: each directed pair occurs at most once
 /// and each undirected pair at most twice (what lib/mesh validation guarantees); otherwise throws
 /// Error(non_manifold_edge) / Error(internal). Deterministic. O(F log F).
-Complex build_complex(int num_vertices, const std::vector<std::array<int, 3>>& faces);
+/// With allow_nonorientable, two half-edges with the same direction are glued too (a
+/// non-orientable gluing, or faces not yet oriented) and `orientable` is set to false if any is.
+Complex build_complex(int num_vertices, const std::vector<std::array<int, 3>>& faces,
+                      bool allow_nonorientable = false);
 
 /// A connected surface: connectivity plus the exact geometric input, in one of two forms.
 /// Embedded: a position per vertex (doubles read from the file, exact binary rationals).
