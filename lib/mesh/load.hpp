@@ -1,0 +1,135 @@
+// periodmatrix: mesh input, validation and output (library pm_mesh).
+//
+// Readers turn a file (OFF, OBJ, PLY ascii/binary, or the intrinsic format .pmi, see
+// docs/intrinsic-format.md) into a raw PolygonMesh / IntrinsicMesh that still uses the input's
+// own numbering. Validation turns a raw mesh into one pm::Surface per connected component, or
+// reports what is wrong with it. Every problem is a pm::Error naming the offending element in the
+// input's numbering (0-based vertex and face indices, also for OBJ, whose 1-based and negative
+// indices are converted).
+//
+// Validation stages, in this fixed order (the error thrown is the first problem of the first
+// stage that has one; within a stage problems are ordered by their position in the file):
+//   1. per face: index_out_of_range, non_triangular_face (unless triangulate), repeated_index
+//      (intrinsic: invalid_length and index_out_of_range per edge line first, then per face
+//      index_out_of_range and refs that do not chain, reported as bad_token naming the face);
+//   2. non_finite_coordinate of the vertices used by faces (embedded only);
+//   3. degenerate_face: embedded: the three corners are collinear in exact arithmetic on the
+//      double coordinates; intrinsic: the strict triangle inequality fails in exact arithmetic
+//      on the lengths as written (see lib/mesh/exact_geometry.hpp);
+//   4. duplicate_face (embedded only: same vertex set in any order) and non_manifold_edge
+//      (more than two faces on an edge);
+//   5. non_manifold_vertex (the faces around a vertex form more than one fan);
+//   6. non_orientable (unless LoadOptions::allow_nonorientable).
+// Repairs, recorded in Surface::notes: fan triangulation (option), dropping unreferenced
+// vertices (and unused intrinsic edges), and reorienting faces against the majority of their
+// component (proofs/mesh.md).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/complex.hpp"
+#include "core/error.hpp"
+
+namespace pm {
+
+struct LoadOptions {
+  bool triangulate = false;          ///< fan-triangulate faces with more than 3 corners
+  bool allow_nonorientable = false;  ///< return non-orientable surfaces (Complex::orientable = false)
+};
+
+enum class MeshFormat { off, obj, ply, pmi };
+
+/// A polygon soup exactly as read, in the input's numbering (0-based).
+struct PolygonMesh {
+  std::vector<std::array<double, 3>> positions;           ///< [V] nearest doubles
+  std::vector<std::array<std::string, 3>> position_text;  ///< [V] decimal text (text formats), or empty (binary PLY: the doubles are exact)
+  std::vector<std::int64_t> face_start{0};                ///< [F+1] face f is face_vertices[face_start[f] .. face_start[f+1])
+  std::vector<std::int64_t> face_vertices;                ///< vertex indices, unchecked
+  std::int64_t num_faces() const { return static_cast<std::int64_t>(face_start.size()) - 1; }
+};
+
+/// One edge of an intrinsic Δ-complex: endpoints (0-based) and squared length.
+/// sq_length_text convention (also Surface::edge_sq_length_text): "L:<decimal>" when the input
+/// gave the length l (the squared length is l^2 exactly; sq_length is the double l*l), otherwise
+/// the squared length itself as "<decimal>" or "<p>/<q>" (sq_length is its nearest double). Empty
+/// text means sq_length is the exact value.
+struct IntrinsicEdge {
+  std::int64_t tail = 0;
+  std::int64_t head = 0;
+  double sq_length = 0;
+  std::string sq_length_text;
+};
+
+/// A signed edge reference: edge k traversed tail->head (+k) or head->tail (-k, reversed).
+struct EdgeRef {
+  std::int64_t edge = 0;
+  bool reversed = false;
+};
+
+/// An intrinsic Δ-complex as read: faces are three signed edge refs each (docs/intrinsic-format.md).
+struct IntrinsicMesh {
+  std::int64_t num_vertices = 0;
+  std::vector<IntrinsicEdge> edges;
+  std::vector<std::array<EdgeRef, 3>> faces;
+};
+
+// ---- readers (lib/mesh/read_*.cpp). They check syntax, counts and PLY/OBJ index resolution;
+// ---- everything else is validation's job. They throw pm::Error.
+PolygonMesh read_off(std::string_view data);
+PolygonMesh read_obj(std::string_view data);
+PolygonMesh read_ply(std::string_view data);
+IntrinsicMesh read_pmi(std::string_view data);
+
+/// Format from the extension (.off .obj .ply .pmi, any case), else from the first bytes
+/// ("ply", "PMI", "OFF"); throws Error(unsupported_format).
+MeshFormat detect_format(const std::string& path, std::string_view data);
+/// The whole file; throws Error(io) when it cannot be read.
+std::string read_file_bytes(const std::string& path);
+
+// ---- validation (lib/mesh/validate.cpp, lib/mesh/intrinsic.cpp)
+
+/// One Surface per connected component (ordered by smallest input face), notes filled.
+/// Throws the first problem (see the stage order above).
+std::vector<Surface> surfaces_from_polygons(const PolygonMesh& mesh, const LoadOptions& options = {});
+/// In-memory API: same validation on a triangle list (vertex indices 0-based).
+std::vector<Surface> surfaces_from_triangles(const std::vector<std::array<double, 3>>& positions,
+                                             const std::vector<std::array<int, 3>>& faces,
+                                             const LoadOptions& options = {});
+/// Same for an intrinsic Δ-complex; one Surface per connected component.
+std::vector<Surface> surfaces_from_intrinsic(const IntrinsicMesh& mesh, const LoadOptions& options = {});
+
+/// Encoding of a signed face ref in make_intrinsic_surface: +k -> 2k, -k -> 2k+1.
+inline int encode_edge_ref(int edge, bool reversed) { return 2 * edge + (reversed ? 1 : 0); }
+/// The API form of the intrinsic format: face refs encoded with encode_edge_ref. Same validation
+/// as read_pmi + surfaces_from_intrinsic; the complex must be connected (else Error(usage)).
+Surface make_intrinsic_surface(int num_vertices, const std::vector<IntrinsicEdge>& edges,
+                               const std::vector<std::array<int, 3>>& signed_face_refs,
+                               const LoadOptions& options = {});
+
+/// Every problem found, in the order described above (empty when the mesh is valid). Faces
+/// involved in a problem are left out of the later stages so one defect is not reported many
+/// times; the first element is what surfaces_from_* would throw.
+std::vector<Error> validate_all(const PolygonMesh& mesh, const LoadOptions& options = {});
+std::vector<Error> validate_all(const IntrinsicMesh& mesh, const LoadOptions& options = {});
+/// Reads and validates a file; a reader error is returned as the only element.
+std::vector<Error> validate_file(const std::string& path, const LoadOptions& options = {});
+
+/// Reads `path` (format by extension or magic) and validates it.
+std::vector<Surface> load_surfaces(const std::string& path, const LoadOptions& options = {});
+/// Same on bytes in memory.
+std::vector<Surface> load_surfaces_from_bytes(std::string_view data, MeshFormat format,
+                                              const LoadOptions& options = {});
+
+// ---- writers (lib/mesh/write.cpp). Doubles are printed with 17 significant digits, so reading
+// ---- the file back gives bitwise the same coordinates / squared lengths.
+void write_off(const std::string& path, const Surface& surface);   ///< embedded only
+void write_obj(const std::string& path, const Surface& surface);   ///< embedded only
+void write_ply(const std::string& path, const Surface& surface);   ///< embedded only; binary little endian, double x y z, int indices
+/// Intrinsic surfaces: their edges and texts as given. Embedded surfaces: each edge's squared
+/// length computed exactly from the double coordinates and written as a rational L2=p/q.
+void write_pmi(const std::string& path, const Surface& surface);
+
+}  // namespace pm
