@@ -1,0 +1,272 @@
+#include "topology/symplectic.hpp"
+
+#include <cstdlib>
+#include <string>
+#include <utility>
+
+#include "core/error.hpp"
+#include "topology/generators.hpp"
+
+namespace pm {
+
+namespace {
+
+std::int64_t add_checked(std::int64_t a, std::int64_t b) {
+  std::int64_t r;
+  if (__builtin_add_overflow(a, b, &r)) throw Error(ErrorCode::internal, "int64 overflow in symplectic reduction");
+  return r;
+}
+std::int64_t mul_checked(std::int64_t a, std::int64_t b) {
+  std::int64_t r;
+  if (__builtin_mul_overflow(a, b, &r)) throw Error(ErrorCode::internal, "int64 overflow in symplectic reduction");
+  return r;
+}
+
+/// Product Aᵀ B C with overflow checks (square matrices of one size).
+IntMatrix congruence(const IntMatrix& P, const IntMatrix& C) {
+  const size_t n = C.size();
+  IntMatrix CP(n, std::vector<std::int64_t>(n, 0)), R(n, std::vector<std::int64_t>(n, 0));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < n; ++k)
+      if (C[i][k] != 0)
+        for (size_t j = 0; j < n; ++j) CP[i][j] = add_checked(CP[i][j], mul_checked(C[i][k], P[k][j]));
+  for (size_t k = 0; k < n; ++k)
+    for (size_t i = 0; i < n; ++i)
+      if (P[k][i] != 0)
+        for (size_t j = 0; j < n; ++j) R[i][j] = add_checked(R[i][j], mul_checked(P[k][i], CP[k][j]));
+  return R;
+}
+
+/// Current basis (columns of P) and its Gram matrix G = Pᵀ C P, updated together.
+struct Reduction {
+  IntMatrix P, G;
+  size_t n;
+  explicit Reduction(const IntMatrix& C) : G(C), n(C.size()) {
+    P.assign(n, std::vector<std::int64_t>(n, 0));
+    for (size_t i = 0; i < n; ++i) P[i][i] = 1;
+  }
+  /// w_a <- w_a + q w_b (a != b).
+  void add_multiple(size_t a, size_t b, std::int64_t q) {
+    if (q == 0) return;
+    for (size_t k = 0; k < n; ++k) P[k][a] = add_checked(P[k][a], mul_checked(q, P[k][b]));
+    for (size_t k = 0; k < n; ++k) G[a][k] = add_checked(G[a][k], mul_checked(q, G[b][k]));
+    for (size_t k = 0; k < n; ++k) G[k][a] = add_checked(G[k][a], mul_checked(q, G[k][b]));
+  }
+  void negate(size_t b) {
+    for (size_t k = 0; k < n; ++k) P[k][b] = -P[k][b];
+    for (size_t k = 0; k < n; ++k) G[b][k] = -G[b][k];
+    for (size_t k = 0; k < n; ++k) G[k][b] = -G[k][b];
+  }
+};
+
+/// Kronecker-dual cochains h_k = Σ_j Cinv[k][j] η_j of `cycles` and the verification
+/// <h_k, cycles[j]> = δ_jk. Also returns the intersection matrix of `cycles`.
+void dual_cochains_of(const Complex& c, const std::vector<Walk>& cycles, const IntMatrix& Cinv,
+                      SymplecticBasis& out) {
+  const size_t n = cycles.size();
+  const int E = c.num_edges();
+  std::vector<std::vector<std::pair<int, int>>> crossings(n);
+  for (size_t j = 0; j < n; ++j) crossings[j] = left_push_crossings(c, cycles[j]);
+  out.dual_cochains.assign(n, std::vector<std::int64_t>(E, 0));
+  for (size_t k = 0; k < n; ++k) {
+    auto& h = out.dual_cochains[k];
+    for (size_t j = 0; j < n; ++j) {
+      std::int64_t q = Cinv[k][j];
+      if (q == 0) continue;
+      for (auto [e, s] : crossings[j]) h[e] = add_checked(h[e], q * s);
+    }
+  }
+  for (size_t k = 0; k < n; ++k)
+    for (size_t j = 0; j < n; ++j)
+      if (evaluate_cochain(c, out.dual_cochains[k], cycles[j]) != (j == k ? 1 : 0))
+        throw Error(ErrorCode::internal, "dual cochain not Kronecker dual to the cycles",
+                    "cochain " + std::to_string(k) + ", cycle " + std::to_string(j));
+}
+
+}  // namespace
+
+IntMatrix symplectic_j(int g) {
+  IntMatrix J(2 * g, std::vector<std::int64_t>(2 * g, 0));
+  for (int i = 0; i < g; ++i) {
+    J[i][g + i] = 1;
+    J[g + i][i] = -1;
+  }
+  return J;
+}
+
+BigInt exact_determinant(const IntMatrix& m) {
+  const size_t n = m.size();
+  if (n == 0) return 1;
+  std::vector<std::vector<BigInt>> a(n, std::vector<BigInt>(n));
+  for (size_t i = 0; i < n; ++i) {
+    if (m[i].size() != n) throw Error(ErrorCode::usage, "exact_determinant: matrix not square");
+    for (size_t j = 0; j < n; ++j) a[i][j] = m[i][j];
+  }
+  BigInt sign = 1, prev = 1;
+  for (size_t k = 0; k + 1 < n; ++k) {
+    if (a[k][k] == 0) {
+      size_t p = k + 1;
+      while (p < n && a[p][k] == 0) ++p;
+      if (p == n) return 0;
+      std::swap(a[k], a[p]);
+      sign = -sign;
+    }
+    for (size_t i = k + 1; i < n; ++i)
+      for (size_t j = k + 1; j < n; ++j) a[i][j] = (a[i][j] * a[k][k] - a[i][k] * a[k][j]) / prev;
+    prev = a[k][k];
+  }
+  return sign * a[n - 1][n - 1];
+}
+
+IntMatrix symplectic_change_of_basis(const IntMatrix& C) {
+  const size_t n = C.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (C[i].size() != n) throw Error(ErrorCode::usage, "intersection matrix not square");
+    for (size_t j = 0; j < n; ++j)
+      if (C[i][j] != -C[j][i] || (i == j && C[i][i] != 0))
+        throw Error(ErrorCode::usage, "intersection matrix not alternating",
+                    "entry (" + std::to_string(i) + ", " + std::to_string(j) + ")");
+  }
+  if (n % 2 != 0) throw Error(ErrorCode::usage, "odd-dimensional alternating matrix is singular");
+  Reduction r(C);
+  std::vector<size_t> remaining(n);
+  for (size_t i = 0; i < n; ++i) remaining[i] = i;
+  std::vector<size_t> as, bs;
+  while (!remaining.empty()) {
+    size_t x = remaining.front();
+    std::vector<size_t> others(remaining.begin() + 1, remaining.end());
+    // Prefer an existing partner with pairing ±1; otherwise Euclid on the pairings <x, w>
+    // (unimodular column operations among the others) until a single one, ±gcd, is nonzero.
+    long partner = -1;
+    for (size_t w : others)
+      if (std::llabs(r.G[x][w]) == 1) {
+        partner = static_cast<long>(w);
+        break;
+      }
+    while (partner < 0) {
+      long best = -1;
+      for (size_t w : others)
+        if (r.G[x][w] != 0 && (best < 0 || std::llabs(r.G[x][w]) < std::llabs(r.G[x][best]))) best = static_cast<long>(w);
+      if (best < 0) throw Error(ErrorCode::usage, "intersection matrix is singular (not a basis of H1)");
+      bool single = true;
+      for (size_t w : others) {
+        if (static_cast<long>(w) == best || r.G[x][w] == 0) continue;
+        single = false;
+        r.add_multiple(w, best, -(r.G[x][w] / r.G[x][best]));
+      }
+      if (single) {
+        if (std::llabs(r.G[x][best]) != 1)
+          throw Error(ErrorCode::usage, "intersection matrix is not unimodular (not a basis of H1(M; Z))");
+        partner = best;
+      }
+    }
+    size_t y = static_cast<size_t>(partner);
+    if (r.G[x][y] == -1) r.negate(y);
+    std::vector<size_t> rest;
+    for (size_t w : others)
+      if (w != y) rest.push_back(w);
+    for (size_t w : rest) {
+      std::int64_t wy = r.G[w][y], wx = r.G[w][x];
+      r.add_multiple(w, x, -wy);  // now <w, y> = 0, <w, x> unchanged
+      r.add_multiple(w, y, wx);   // now <w, x> = 0
+    }
+    as.push_back(x);
+    bs.push_back(y);
+    remaining = rest;
+  }
+  const size_t g = n / 2;
+  IntMatrix P(n, std::vector<std::int64_t>(n, 0));
+  for (size_t i = 0; i < g; ++i)
+    for (size_t k = 0; k < n; ++k) {
+      P[k][i] = r.P[k][as[i]];
+      P[k][g + i] = r.P[k][bs[i]];
+    }
+  if (congruence(P, C) != symplectic_j(static_cast<int>(g)))
+    throw Error(ErrorCode::internal, "symplectic reduction: Pᵀ C P != J");
+  return P;
+}
+
+Walk combine_loops(const std::vector<Walk>& loops, const std::vector<std::int64_t>& coefficients) {
+  Walk w;
+  for (size_t j = 0; j < loops.size(); ++j) {
+    std::int64_t q = coefficients[j];
+    if (q == 0) continue;
+    Walk piece = q > 0 ? loops[j] : reversed_walk(loops[j]);
+    for (std::int64_t t = 0; t < std::llabs(q); ++t) w.insert(w.end(), piece.begin(), piece.end());
+  }
+  return cancel_backtracks(w);
+}
+
+SymplecticBasis compute_symplectic_basis(const Complex& c, const std::vector<double>& edge_lengths,
+                                         const BasisOptions& options) {
+  GeneratorSystem sys = greedy_generators(c, edge_lengths, options.root_vertex, /*with_duals=*/false);
+  SymplecticBasis out;
+  out.genus = sys.genus;
+  out.root_vertex = sys.root_vertex;
+  const int n = 2 * sys.genus;
+  out.canonical = true;
+  if (n == 0) return out;
+  IntMatrix C = intersection_matrix(c, sys.loops);
+  IntMatrix P;
+  try {
+    P = symplectic_change_of_basis(C);
+  } catch (const Error& e) {
+    throw Error(ErrorCode::internal, std::string("greedy loops are not a basis of H1: ") + e.what());
+  }
+  for (int k = 0; k < n; ++k) {
+    std::vector<std::int64_t> column(n);
+    for (int j = 0; j < n; ++j) column[j] = P[j][k];
+    Walk w = combine_loops(sys.loops, column);
+    if (!is_closed_walk(c, w)) throw Error(ErrorCode::internal, "combined cycle is not a closed walk", "cycle " + std::to_string(k));
+    out.cycles.push_back(std::move(w));
+  }
+  out.intersection = intersection_matrix(c, out.cycles);
+  IntMatrix J = symplectic_j(sys.genus);
+  if (out.intersection != J) throw Error(ErrorCode::internal, "output cycles: intersection matrix != J");
+  IntMatrix Jinv(n, std::vector<std::int64_t>(n, 0));  // J⁻¹ = -J
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) Jinv[i][j] = -J[i][j];
+  dual_cochains_of(c, out.cycles, Jinv, out);
+  return out;
+}
+
+SymplecticBasis symplectic_basis_from_walks(const Complex& c, const std::vector<Walk>& user_cycles) {
+  require_closed_orientable_connected(c, "symplectic_basis_from_walks");
+  const int chi = c.euler_characteristic();
+  const int g = (2 - chi) / 2;
+  for (size_t k = 0; k < user_cycles.size(); ++k)
+    if (!is_closed_walk(c, user_cycles[k]))
+      throw Error(ErrorCode::bad_cycles, "not a closed edge walk", "cycle " + std::to_string(k));
+  if ((int)user_cycles.size() != 2 * g)
+    throw Error(ErrorCode::bad_cycles, "expected 2g = " + std::to_string(2 * g) + " cycles, got " +
+                                           std::to_string(user_cycles.size()));
+  SymplecticBasis out;
+  out.genus = g;
+  out.root_vertex = -1;
+  out.cycles = user_cycles;
+  out.intersection = intersection_matrix(c, user_cycles);
+  out.canonical = out.intersection == symplectic_j(g);
+  if (g == 0) return out;
+  IntMatrix P;
+  try {
+    P = symplectic_change_of_basis(out.intersection);
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::usage) throw;
+    throw Error(ErrorCode::bad_cycles, std::string("the cycles are not a basis of H1(M; Z): ") + e.what());
+  }
+  // Pᵀ C P = J  =>  C⁻¹ = P J⁻¹ Pᵀ = -P J Pᵀ (integer).
+  const int n = 2 * g;
+  IntMatrix Jm = symplectic_j(g), PJ(n, std::vector<std::int64_t>(n, 0)), Cinv(n, std::vector<std::int64_t>(n, 0));
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k)
+      if (P[i][k] != 0)
+        for (int j = 0; j < n; ++j) PJ[i][j] = add_checked(PJ[i][j], mul_checked(P[i][k], Jm[k][j]));
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k)
+      if (PJ[i][k] != 0)
+        for (int j = 0; j < n; ++j) Cinv[i][j] = add_checked(Cinv[i][j], -mul_checked(PJ[i][k], P[j][k]));
+  dual_cochains_of(c, out.cycles, Cinv, out);
+  return out;
+}
+
+}  // namespace pm

@@ -1,0 +1,261 @@
+// Tests for proofs/symplectic.md (and the Kronecker/wedge facts of proofs/intersection.md):
+// greedy and seed generator systems, the integer symplectic reduction, the canonical basis.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "test_surfaces.hpp"
+#include "topology/generators.hpp"
+#include "topology/symplectic.hpp"
+#include "topology/walk.hpp"
+
+using namespace pm;
+using namespace pm::test;
+
+namespace {
+
+IntMatrix transpose(const IntMatrix& m) {
+  IntMatrix t(m.size(), std::vector<std::int64_t>(m.size()));
+  for (size_t i = 0; i < m.size(); ++i)
+    for (size_t j = 0; j < m.size(); ++j) t[i][j] = m[j][i];
+  return t;
+}
+IntMatrix multiply(const IntMatrix& a, const IntMatrix& b) {
+  size_t n = a.size();
+  IntMatrix r(n, std::vector<std::int64_t>(n, 0));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < n; ++k)
+      for (size_t j = 0; j < n; ++j) r[i][j] += a[i][k] * b[k][j];
+  return r;
+}
+IntMatrix identity(size_t n) {
+  IntMatrix r(n, std::vector<std::int64_t>(n, 0));
+  for (size_t i = 0; i < n; ++i) r[i][i] = 1;
+  return r;
+}
+
+/// Kronecker-dual closed cochains ζ of loops γ: closed, <ζ_k, γ_j> = δ_jk, and the wedge matrix
+/// W_kl = ∫ ζ_k ∧ ζ_l equals C^{-T}, i.e. W Cᵀ = I (proofs/intersection.md, Corollary 5).
+void check_kronecker_system(const Complex& c, const std::vector<Walk>& loops,
+                            const std::vector<std::vector<std::int64_t>>& duals) {
+  const size_t n = loops.size();
+  REQUIRE(duals.size() == n);
+  auto C = intersection_matrix(c, loops);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) CHECK(C[i][j] == -C[j][i]);
+  CHECK(abs(exact_determinant(C)) == 1);
+  std::vector<std::vector<Rational>> W(n, std::vector<Rational>(n));
+  for (size_t k = 0; k < n; ++k) {
+    CHECK(is_closed_cochain(c, duals[k]));
+    for (size_t j = 0; j < n; ++j) CHECK(evaluate_cochain(c, duals[k], loops[j]) == (j == k ? 1 : 0));
+    for (size_t l = 0; l < n; ++l) W[k][l] = wedge_integral(c, duals[k], duals[l]);
+  }
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      Rational s = 0;
+      for (size_t k = 0; k < n; ++k) s += W[i][k] * Rational(C[j][k]);  // (W Cᵀ)_ij
+      CHECK(s == Rational(i == j ? 1 : 0));
+    }
+}
+
+/// Everything promised about a canonical basis, each fact computed independently.
+void check_canonical_basis(const Complex& c, const SymplecticBasis& B, int genus) {
+  CHECK(B.genus == genus);
+  REQUIRE((int)B.cycles.size() == 2 * genus);
+  REQUIRE((int)B.dual_cochains.size() == 2 * genus);
+  const IntMatrix J = symplectic_j(genus);
+  CHECK(B.canonical);
+  CHECK(B.intersection == J);
+  for (const Walk& w : B.cycles) CHECK(is_closed_walk(c, w));
+  CHECK(intersection_matrix(c, B.cycles) == J);
+  // Independent: wedge of the Poincaré duals, exact rationals.
+  std::vector<std::vector<std::int64_t>> eta;
+  for (const Walk& w : B.cycles) eta.push_back(poincare_dual_cochain(c, w));
+  for (int i = 0; i < 2 * genus; ++i)
+    for (int j = 0; j < 2 * genus; ++j) CHECK(wedge_integral(c, eta[i], eta[j]) == Rational(J[i][j]));
+  check_kronecker_system(c, B.cycles, B.dual_cochains);
+}
+
+}  // namespace
+
+TEST_CASE("symplectic reduction over Z: Pᵀ C P = J for C = Qᵀ J Q, Q unimodular") {
+  for (int g : {1, 2, 3}) {
+    const int n = 2 * g;
+    // Q = product of elementary unimodular matrices (fixed, deterministic).
+    IntMatrix Q = identity(n);
+    for (int t = 0; t < 3 * n; ++t) {
+      int a = (5 * t + 1) % n, b = (3 * t + 2) % n;
+      if (a == b) continue;
+      std::int64_t q = (t % 5) - 2;
+      for (int k = 0; k < n; ++k) Q[k][a] += q * Q[k][b];
+    }
+    REQUIRE(abs(exact_determinant(Q)) == 1);
+    IntMatrix C = multiply(transpose(Q), multiply(symplectic_j(g), Q));
+    IntMatrix P = symplectic_change_of_basis(C);
+    CHECK(multiply(transpose(P), multiply(C, P)) == symplectic_j(g));
+    CHECK(abs(exact_determinant(P)) == 1);
+  }
+  // Not unimodular (det 4) or singular: rejected.
+  IntMatrix C2{{0, 2}, {-2, 0}};
+  CHECK_THROWS_AS(symplectic_change_of_basis(C2), Error);
+  IntMatrix C0{{0, 0}, {0, 0}};
+  CHECK_THROWS_AS(symplectic_change_of_basis(C0), Error);
+  IntMatrix notalt{{0, 1}, {1, 0}};
+  CHECK_THROWS_AS(symplectic_change_of_basis(notalt), Error);
+  // A pairing that needs Euclid (no partner with ±1 initially): <x, w1> = 2, <x, w2> = 3.
+  IntMatrix C3{{0, 2, 3, 0}, {-2, 0, 0, 1}, {-3, 0, 0, 1}, {0, -1, -1, 0}};
+  REQUIRE(abs(exact_determinant(C3)) == 1);
+  IntMatrix P3 = symplectic_change_of_basis(C3);
+  CHECK(multiply(transpose(P3), multiply(C3, P3)) == symplectic_j(2));
+}
+
+TEST_CASE("greedy and seed systems: Kronecker duals, unimodular C, wedge matrix C^{-T}") {
+  std::vector<std::pair<const char*, TestSurface>> cases;
+  cases.emplace_back("torus 5x4", torus_grid(5, 4));
+  cases.emplace_back("one-vertex torus", one_vertex_torus());
+  cases.emplace_back("octagon genus 2", octagon_genus2());
+  cases.emplace_back("polycube genus 2", polycube_genus(2));
+  cases.emplace_back("polycube genus 3", polycube_genus(3));
+  for (auto& [name, s] : cases) {
+    CAPTURE(name);
+    const Complex& c = s.complex;
+    int g = (2 - c.euler_characteristic()) / 2;
+    auto greedy = greedy_generators(c, perturbed(s.lengths), 0);
+    auto seed = seed_generators(c, 0, 0);
+    CHECK(greedy.genus == g);
+    CHECK(seed.genus == g);
+    for (const Walk& w : greedy.loops) CHECK(is_closed_walk(c, w));
+    for (const Walk& w : seed.loops) CHECK(is_closed_walk(c, w));
+    check_kronecker_system(c, greedy.loops, greedy.duals);
+    check_kronecker_system(c, seed.loops, seed.duals);
+    // Same lattice: M_ij = <ζ_i, γ'_j> is the change of basis, integer unimodular, and the
+    // intersection matrices are congruent: C' = Mᵀ C M.
+    const int n = 2 * g;
+    IntMatrix M(n, std::vector<std::int64_t>(n));
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) M[i][j] = evaluate_cochain(c, greedy.duals[i], seed.loops[j]);
+    CHECK(abs(exact_determinant(M)) == 1);
+    CHECK(multiply(transpose(M), multiply(intersection_matrix(c, greedy.loops), M)) ==
+          intersection_matrix(c, seed.loops));
+    CHECK(seed_homology_basis(c) == seed.loops);
+    CHECK(seed_cohomology_basis(c) == seed.duals);
+  }
+}
+
+TEST_CASE("canonical basis on torus, Δ-complexes and polycube surfaces of genus 2 and 3") {
+  {
+    auto s = torus_grid(6, 5);
+    check_canonical_basis(s.complex, compute_symplectic_basis(s.complex, s.lengths), 1);
+    check_canonical_basis(s.complex, compute_symplectic_basis(s.complex, perturbed(s.lengths), {7}), 1);
+  }
+  {
+    auto s = one_vertex_torus();
+    check_canonical_basis(s.complex, compute_symplectic_basis(s.complex, s.lengths), 1);
+  }
+  {
+    auto s = octagon_genus2();
+    check_canonical_basis(s.complex, compute_symplectic_basis(s.complex, s.lengths), 2);
+    check_canonical_basis(s.complex, compute_symplectic_basis(s.complex, s.lengths, {1}), 2);
+  }
+  for (int g : {2, 3}) {
+    auto s = polycube_genus(g, 2);
+    REQUIRE(s.complex.euler_characteristic() == 2 - 2 * g);
+    check_canonical_basis(s.complex, compute_symplectic_basis(s.complex, s.lengths), g);
+    check_canonical_basis(s.complex, compute_symplectic_basis(s.complex, perturbed(s.lengths), {5}), g);
+  }
+}
+
+TEST_CASE("canonical basis is deterministic and a sphere has none") {
+  auto s = polycube_genus(2);
+  auto A = compute_symplectic_basis(s.complex, s.lengths);
+  auto B = compute_symplectic_basis(s.complex, s.lengths);
+  CHECK(A.cycles == B.cycles);
+  CHECK(A.dual_cochains == B.dual_cochains);
+  auto sphere = polycube_genus(0, 2);
+  REQUIRE(sphere.complex.euler_characteristic() == 2);
+  auto S = compute_symplectic_basis(sphere.complex, sphere.lengths);
+  CHECK(S.genus == 0);
+  CHECK(S.cycles.empty());
+}
+
+TEST_CASE("user cycles: basis check, non-canonical C reported, duals Kronecker") {
+  const int n = 5, m = 4;
+  auto s = torus_grid(n, m);
+  const Complex& c = s.complex;
+  std::vector<int> row, col;
+  for (int i = 0; i < n; ++i) row.push_back(i);
+  for (int j = 0; j < m; ++j) col.push_back(n * j);
+  Walk a = walk_through(c, row), b = walk_through(c, col);
+  auto B = symplectic_basis_from_walks(c, {a, b});
+  CHECK(B.canonical);
+  check_canonical_basis(c, B, 1);
+  auto R = symplectic_basis_from_walks(c, {b, a});
+  CHECK_FALSE(R.canonical);
+  CHECK(R.intersection == IntMatrix{{0, -1}, {1, 0}});
+  check_kronecker_system(c, R.cycles, R.dual_cochains);
+  Walk ab = a;
+  ab.insert(ab.end(), b.begin(), b.end());
+  auto S = symplectic_basis_from_walks(c, {ab, b});  // (a + b, b): still a basis, C = J
+  CHECK(S.canonical);
+  check_kronecker_system(c, S.cycles, S.dual_cochains);
+  Walk bb = b;
+  bb.insert(bb.end(), b.begin(), b.end());
+  auto code = [&](const std::vector<Walk>& ws) {
+    try {
+      symplectic_basis_from_walks(c, ws);
+    } catch (const Error& e) {
+      return e.code();
+    }
+    return ErrorCode::internal;
+  };
+  CHECK(code({a, bb}) == ErrorCode::bad_cycles);   // index 2 sublattice: det C = 4
+  CHECK(code({a, a}) == ErrorCode::bad_cycles);    // det C = 0
+  CHECK(code({a}) == ErrorCode::bad_cycles);       // wrong count
+  CHECK(code({a, {{0, 1}}}) == ErrorCode::bad_cycles);  // not closed
+  // Genus 2: the octagon side loops in the order a1, b1, a2, b2 (C not J, but a basis).
+  auto o = octagon_genus2();
+  auto Ob = symplectic_basis_from_walks(o.complex, {{{8, 1}}, {{9, 1}}, {{10, 1}}, {{11, 1}}});
+  CHECK(abs(exact_determinant(Ob.intersection)) == 1);
+  check_kronecker_system(o.complex, Ob.cycles, Ob.dual_cochains);
+}
+
+TEST_CASE("reference meshes: eight.off (genus 2) and cheese.off (genus 133)") {
+  const std::string dir = std::string(PM_SHARED_DIR) + "/meshes";
+  if (!std::filesystem::exists(dir)) {
+    MESSAGE("skipping: " << dir << " absent");
+    return;
+  }
+  for (auto [file, genus] : {std::pair<const char*, int>{"eight.off", 2}, {"cheese.off", 133}}) {
+    TestSurface s;
+    if (!read_off(dir + "/" + file, s)) {
+      MESSAGE("skipping " << file << ": not readable by the local OFF reader");
+      continue;
+    }
+    if ((2 - s.complex.euler_characteristic()) / 2 != genus) {
+      MESSAGE("skipping " << file << ": unexpected Euler characteristic");
+      continue;
+    }
+    auto t0 = std::chrono::steady_clock::now();
+    SymplecticBasis B = compute_symplectic_basis(s.complex, s.lengths);
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    MESSAGE(std::string(file) << ": F = " << s.complex.num_faces() << ", genus " << B.genus << ", basis in " << ms << " ms");
+    CHECK(B.genus == genus);
+    CHECK(intersection_matrix(s.complex, B.cycles) == symplectic_j(genus));
+    for (int k = 0; k < 2 * genus; ++k) {
+      CHECK(is_closed_cochain(s.complex, B.dual_cochains[k]));
+      for (int j = 0; j < 2 * genus; ++j) CHECK(evaluate_cochain(s.complex, B.dual_cochains[k], B.cycles[j]) == (j == k));
+    }
+  }
+}
+
+TEST_CASE("timing: ~1M-face genus-2 polycube surface") {
+  auto s = polycube_genus(2, 100);  // unit faces split 100 x 100: 1,000,000 faces
+  auto t0 = std::chrono::steady_clock::now();
+  SymplecticBasis B = compute_symplectic_basis(s.complex, s.lengths);
+  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  size_t length = 0;
+  for (const Walk& w : B.cycles) length += w.size();
+  MESSAGE("polycube genus 2: F = " << s.complex.num_faces() << ", basis in " << ms << " ms, total cycle length " << length);
+  CHECK(B.intersection == symplectic_j(2));
+}
