@@ -1,0 +1,98 @@
+#include "homology/homology.hpp"
+
+#include <string>
+
+#include "core/error.hpp"
+
+namespace pm {
+
+std::vector<int> halfedge_signs(const Complex& c) {
+  std::vector<int> s(c.num_halfedges());
+  for (int h = 0; h < c.num_halfedges(); ++h) {
+    const int e = c.he_edge[h];
+    if (c.tail(h) != c.head(h))
+      s[h] = c.tail(h) == c.edge_tail(e) ? 1 : -1;
+    else
+      s[h] = c.sign(h);
+  }
+  return s;
+}
+
+SparseIntMatrix boundary_matrix_1(const Complex& c) {
+  std::vector<IntTriplet> t;
+  t.reserve(2 * std::size_t(c.num_edges()));
+  for (int e = 0; e < c.num_edges(); ++e) {
+    t.push_back({c.edge_head(e), e, 1});
+    t.push_back({c.edge_tail(e), e, -1});  // cancels the +1 for a loop
+  }
+  return SparseIntMatrix::from_triplets(c.num_vertices, c.num_edges(), std::move(t));
+}
+
+SparseIntMatrix boundary_matrix_2(const Complex& c, const std::vector<int>& sign) {
+  if ((int)sign.size() != c.num_halfedges())
+    throw Error(ErrorCode::usage, "halfedge_sign must have one entry per half-edge");
+  std::vector<IntTriplet> t;
+  t.reserve(sign.size());
+  for (int h = 0; h < c.num_halfedges(); ++h) {
+    if (sign[h] != 1 && sign[h] != -1)
+      throw Error(ErrorCode::usage, "half-edge sign must be +1 or -1", "half-edge " + std::to_string(h));
+    const int e = c.he_edge[h];
+    if (c.tail(h) != c.head(h) && sign[h] != (c.tail(h) == c.edge_tail(e) ? 1 : -1))
+      throw Error(ErrorCode::usage, "half-edge sign contradicts its vertices", "half-edge " + std::to_string(h));
+    t.push_back({e, Complex::face(h), sign[h]});
+  }
+  return SparseIntMatrix::from_triplets(c.num_edges(), c.num_faces(), std::move(t));
+}
+
+SparseIntMatrix boundary_matrix_2(const Complex& c) { return boundary_matrix_2(c, halfedge_signs(c)); }
+
+HomologyGroups compute_homology(const Complex& c, const std::vector<int>& sign) {
+  const SmithForm s1 = compute_smith_form(boundary_matrix_1(c));
+  const SmithForm s2 = compute_smith_form(boundary_matrix_2(c, sign));
+  HomologyGroups g;
+  g.rank_boundary_1 = s1.rank();
+  g.rank_boundary_2 = s2.rank();
+  g.betti = {c.num_vertices - s1.rank(), c.num_edges() - s1.rank() - s2.rank(), c.num_faces() - s2.rank()};
+  g.torsion[0] = s1.nontrivial_invariant_factors();
+  g.torsion[1] = s2.nontrivial_invariant_factors();
+  return g;
+}
+
+HomologyGroups compute_homology(const Complex& c) { return compute_homology(c, halfedge_signs(c)); }
+
+std::vector<std::vector<std::int64_t>> homology_generators_1(const Complex& c, const std::vector<int>& sign) {
+  const int E = c.num_edges();
+  const SparseIntMatrix d1 = boundary_matrix_1(c);
+  const SmithForm s2 = compute_smith_form(boundary_matrix_2(c, sign));
+  const int r2 = s2.rank();
+  // u_j = U2^{-1} e_j, j = r2 .. E-1 (Theorem G: Z1 = span{u_j : j < r2} ⊕ (Z1 ∩ span{u_j : j >= r2})).
+  const std::vector<SparseIntVector> u = s2.U_inverse_columns(r2);
+  // M = d1 [u_r2 ... u_{E-1}], V x (E - r2).
+  std::vector<IntTriplet> t;
+  for (int j = 0; j < (int)u.size(); ++j)
+    for (const auto& [v, x] : d1.multiply(u[j])) t.push_back({v, j, to_int64_checked(x, "d1 u_j")});
+  const SparseIntMatrix m = SparseIntMatrix::from_triplets(c.num_vertices, static_cast<int>(u.size()), std::move(t));
+  const SmithForm sm = compute_smith_form(m);
+  // ker M has the Z-basis V_M e_j, j >= rank M.
+  std::vector<std::vector<std::int64_t>> gens;
+  for (int j = sm.rank(); j < m.cols(); ++j) {
+    std::vector<ExactInteger> unit(m.cols());
+    unit[j] = 1;
+    const std::vector<ExactInteger> y = sm.apply_V(std::move(unit));
+    std::vector<ExactInteger> z(E);
+    for (int k = 0; k < (int)y.size(); ++k) {
+      if (y[k] == 0) continue;
+      for (const auto& [e, x] : u[k]) z[e] += y[k] * x;
+    }
+    std::vector<std::int64_t> z64(E);
+    for (int e = 0; e < E; ++e) z64[e] = to_int64_checked(z[e], "homology generator coefficient");
+    gens.push_back(std::move(z64));
+  }
+  return gens;
+}
+
+std::vector<std::vector<std::int64_t>> homology_generators_1(const Complex& c) {
+  return homology_generators_1(c, halfedge_signs(c));
+}
+
+}  // namespace pm
