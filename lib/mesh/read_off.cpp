@@ -27,8 +27,8 @@ PolygonMesh read_off(std::string_view data) {
   in.next_line();
   // Each vertex needs 3 tokens, each face at least 1; a token takes 2 bytes except the last.
   const std::uint64_t tokens = mesh_detail::max_tokens(in.remaining());
-  mesh_detail::check_count(static_cast<std::uint64_t>(V), 3, tokens, "vertices");
-  mesh_detail::check_count(static_cast<std::uint64_t>(F), 1, tokens - 3 * static_cast<std::uint64_t>(V), "faces");
+  mesh_detail::check_count(3 * static_cast<unsigned __int128>(V) + static_cast<unsigned __int128>(F), tokens,
+                           std::to_string(V) + " vertices and " + std::to_string(F) + " faces");
   if (V > INT_MAX || F > INT_MAX) throw Error(ErrorCode::count_too_large, "more than 2^31-1 elements", "header");
 
   PolygonMesh m;

@@ -210,10 +210,10 @@ PolygonMesh read_ply(std::string_view data) {
       need += static_cast<unsigned __int128>(e.count) * per;
       const std::uint64_t available =
           encoding == PlyEncoding::ascii ? mesh_detail::max_tokens(body.size()) : body.size();
-      if (need > available)
+      if (need > 2 * static_cast<unsigned __int128>(available))
         throw Error(ErrorCode::count_too_large,
-                    "header claims " + std::to_string(e.count) + " " + e.name + " elements, more than the " +
-                        std::to_string(body.size()) + " bytes after the header can hold",
+                    "header claims " + std::to_string(e.count) + " " + e.name + " elements, more than twice the " +
+                        std::to_string(body.size()) + " bytes after the header could hold",
                     "element " + e.name);
     }
     if (elements[vertex_el].count > INT_MAX || (face_el >= 0 && elements[face_el].count > INT_MAX))

@@ -29,8 +29,8 @@ IntrinsicMesh read_pmi(std::string_view data) {
   if (!in.at_line_end()) in.bad(in.token_on_line(), "end of the counts line");
   // An edge line has 4 tokens, a face line 4 tokens.
   const std::uint64_t tokens = mesh_detail::max_tokens(in.remaining());
-  mesh_detail::check_count(static_cast<std::uint64_t>(E), 4, tokens, "edges");
-  mesh_detail::check_count(static_cast<std::uint64_t>(F), 4, tokens - 4 * static_cast<std::uint64_t>(E), "faces");
+  mesh_detail::check_count(4 * (static_cast<unsigned __int128>(E) + static_cast<unsigned __int128>(F)), tokens,
+                           std::to_string(E) + " edges and " + std::to_string(F) + " faces");
   if (V > INT_MAX) throw Error(ErrorCode::count_too_large, "more than 2^31-1 vertices", "header");
 
   IntrinsicMesh m;

@@ -97,15 +97,12 @@ void TextScanner::bad(std::string_view token, const std::string& expected) const
   throw Error(ErrorCode::bad_token, "expected " + expected + ", found '" + shown + "'", where());
 }
 
-void check_count(std::uint64_t count, std::uint64_t per_element, std::uint64_t available,
-                 const std::string& what) {
-  if (per_element == 0) return;
-  if (count > available / per_element)
+void check_count(unsigned __int128 needed, std::uint64_t available, const std::string& claim) {
+  if (needed > 2 * static_cast<unsigned __int128>(available))
     throw Error(ErrorCode::count_too_large,
-                "header claims " + std::to_string(count) + " " + what + " but the " +
-                    std::to_string(available) + " remaining bytes can hold at most " +
-                    std::to_string(available / per_element),
-                what);
+                "header claims " + claim + ", more than twice what the remaining " + std::to_string(available) +
+                    " bytes/tokens can hold in their shortest form",
+                "header");
 }
 
 }  // namespace pm::mesh_detail

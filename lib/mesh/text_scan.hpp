@@ -49,8 +49,12 @@ class TextScanner {
 /// Largest number of whitespace-separated tokens `bytes` bytes can hold: (bytes + 1) / 2.
 inline std::uint64_t max_tokens(std::size_t bytes) { return (static_cast<std::uint64_t>(bytes) + 1) / 2; }
 
-/// Throws Error(count_too_large) unless count * per_element <= available (all unsigned, no overflow).
-void check_count(std::uint64_t count, std::uint64_t per_element, std::uint64_t available,
-                 const std::string& what);
+/// Throws Error(count_too_large, element "header") unless needed <= 2 * available.
+/// `needed` is the minimal encoding of the claimed elements (bytes or tokens), so a header whose
+/// counts need more than twice what the rest of the file holds is rejected before anything is
+/// allocated from it, while a file cut short (up to half of its data missing, as seen from the
+/// minimal encoding) still gets truncated_file naming the first missing element. Allocation
+/// from a count is thereby bounded by a constant times the file size.
+void check_count(unsigned __int128 needed, std::uint64_t available, const std::string& claim);
 
 }  // namespace pm::mesh_detail
