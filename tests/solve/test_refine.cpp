@@ -1,0 +1,448 @@
+// Mixed-precision refinement and CG over T (lib/solve/refine_solver.hpp, cg_solver.hpp).
+// Claims checked: proofs/precision.md §1–§3.
+#include <doctest/doctest.h>
+
+#include <Eigen/Sparse>
+#include <chrono>
+#include <cstdint>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "core/error.hpp"
+#include "solve/cg_solver.hpp"
+#include "solve/double_factor.hpp"
+#include "solve/refine_solver.hpp"
+
+using namespace pm;
+
+namespace {
+
+template <class T>
+using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+template <class T>
+using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// A connected graph: a Hamiltonian path plus random chords, weights p/q (not doubles exactly).
+template <class T>
+WeightedLaplacian<T> random_graph(int n, int chords, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  WeightedLaplacian<T> L;
+  L.num_vertices = n;
+  L.pinned = n / 3;
+  auto weight = [&] { return T(1 + rng() % 97) / T(3 + rng() % 89); };
+  for (int v = 0; v + 1 < n; ++v) {
+    L.edges.push_back({v, v + 1});
+    L.weights.push_back(weight());
+  }
+  for (int k = 0; k < chords; ++k) {
+    int u = static_cast<int>(rng() % n), v = static_cast<int>(rng() % n);
+    if (u == v) continue;
+    L.edges.push_back({u, v});
+    L.weights.push_back(weight());
+  }
+  return L;
+}
+
+/// Cotan weights of an nu x nv periodic grid on a torus of revolution with a bump, positions in T.
+/// Half-cotangent weights w_e = (cot α + cot β)/2 from the two faces at e.
+template <class T>
+WeightedLaplacian<T> bumpy_torus(int nu, int nv) {
+  const T pi = boost::math::constants::pi<T>();
+  std::vector<std::array<T, 3>> p(nu * nv);
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      T th = 2 * pi * T(i) / T(nu), ph = 2 * pi * T(j) / T(nv);
+      T r = T(1) + T(1) / T(5) * cos(3 * th) * sin(2 * ph);  // the bump
+      T R = T(3);
+      p[i * nv + j] = {(R + r * cos(ph)) * cos(th), (R + r * cos(ph)) * sin(th), r * sin(ph)};
+    }
+  auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  std::map<std::pair<int, int>, T> w;
+  auto add_face = [&](int a, int b, int c) {
+    int tri[3] = {a, b, c};
+    for (int k = 0; k < 3; ++k) {
+      int o = tri[k], u = tri[(k + 1) % 3], v = tri[(k + 2) % 3];
+      T e1[3], e2[3];
+      for (int d = 0; d < 3; ++d) {
+        e1[d] = p[u][d] - p[o][d];
+        e2[d] = p[v][d] - p[o][d];
+      }
+      T dot = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+      T cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2],
+        cz = e1[0] * e2[1] - e1[1] * e2[0];
+      T cr = sqrt_s(T(cx * cx + cy * cy + cz * cz));
+      w[{std::min(u, v), std::max(u, v)}] += dot / cr / 2;
+    }
+  };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      add_face(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+      add_face(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+    }
+  WeightedLaplacian<T> L;
+  L.num_vertices = nu * nv;
+  L.pinned = 0;
+  for (auto& [e, we] : w) {
+    L.edges.push_back({e.first, e.second});
+    L.weights.push_back(we);
+  }
+  return L;
+}
+
+/// Right-hand sides: random with entries summing to zero (any b works once pinned).
+template <class T>
+Mat<T> random_rhs(int n, int cols, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  Mat<T> b(n, cols);
+  for (int c = 0; c < cols; ++c)
+    for (int i = 0; i < n; ++i) b(i, c) = T(static_cast<int>(rng() % 2001) - 1000) / T(999);
+  return b;
+}
+
+/// Independent reference: Eigen SimplicialLDLT over T on the assembled reduced matrix.
+template <class T>
+struct DirectSolve {
+  int n, p;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<T>> ldlt;
+  int red(int v) const { return v < p ? v : v - 1; }
+  explicit DirectSolve(const WeightedLaplacian<T>& L) : n(L.num_vertices), p(L.pinned) {
+    std::vector<Eigen::Triplet<T>> t;
+    for (std::size_t e = 0; e < L.edges.size(); ++e) {
+      auto [u, v] = L.edges[e];
+      const T& w = L.weights[e];
+      if (u != p) t.emplace_back(red(u), red(u), w);
+      if (v != p) t.emplace_back(red(v), red(v), w);
+      if (u != p && v != p) {
+        t.emplace_back(red(u), red(v), -w);
+        t.emplace_back(red(v), red(u), -w);
+      }
+    }
+    Eigen::SparseMatrix<T> A(n - 1, n - 1);
+    A.setFromTriplets(t.begin(), t.end());
+    ldlt.compute(A);
+    REQUIRE(ldlt.info() == Eigen::Success);
+  }
+  Mat<T> solve(const Mat<T>& b) const {
+    Mat<T> br(n - 1, b.cols());
+    for (int v = 0; v < n; ++v)
+      if (v != p) br.row(red(v)) = b.row(v);
+    Mat<T> xr = ldlt.solve(br);
+    Mat<T> x = Mat<T>::Zero(n, b.cols());
+    for (int v = 0; v < n; ++v)
+      if (v != p) x.row(v) = xr.row(red(v));
+    return x;
+  }
+};
+
+template <class T>
+Mat<T> direct_solve(const WeightedLaplacian<T>& L, const Mat<T>& b) {
+  return DirectSolve<T>(L).solve(b);
+}
+
+/// 2-norm condition number of the pinned Laplacian: power iteration for λmax (in double) and
+/// inverse power iteration for λmin with the direct factor over T. An estimate (a few percent).
+template <class T>
+double condition_estimate(const WeightedLaplacian<T>& L) {
+  WeightedLaplacian<double> Ld;
+  Ld.num_vertices = L.num_vertices;
+  Ld.pinned = L.pinned;
+  Ld.edges = L.edges;
+  for (auto& w : L.weights) Ld.weights.push_back(to_double(w));
+  LaplacianOperator<double> op(Ld);
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(op.num_vertices()), y;
+  x(op.pinned()) = 0;
+  double lmax = 0;
+  for (int it = 0; it < 300; ++it) {
+    op.apply(x, y);
+    lmax = y.norm() / x.norm();
+    x = y / y.norm();
+  }
+  DirectSolve<T> direct(L);
+  Mat<T> z = Mat<T>::Ones(L.num_vertices, 1), w;
+  z(L.pinned, 0) = 0;
+  double lmin_inv = 0;
+  for (int it = 0; it < 60; ++it) {
+    w = direct.solve(z);
+    T nz = sqrt_s(T(z.squaredNorm())), nw = sqrt_s(T(w.squaredNorm()));
+    lmin_inv = to_double(T(nw / nz));
+    z = w / nw;
+  }
+  return lmax * lmin_inv;
+}
+
+template <class T>
+T max_abs(const Mat<T>& m) {
+  T a = 0;
+  for (Eigen::Index i = 0; i < m.size(); ++i) a = std::max(a, abs_s(m.data()[i]));
+  return a;
+}
+
+/// The refinement solution agrees with the direct solve over T to O(κ u_T) (proofs/precision.md
+/// §1: both have forward error <= c κ u_T; c = 1000 covers the γ_n-type constants at these n).
+template <class T>
+void check_refinement_against_direct(const WeightedLaplacian<T>& L, const Mat<T>& b) {
+  RefinementSolver<T> solver;
+  solver.factor(L);
+  Mat<T> x = solver.solve(b);
+  SolveReport rep = solver.report();
+  CHECK(rep.converged);
+  CHECK(rep.note.empty());
+  CHECK(rep.method.rfind("refine(", 0) == 0);
+  // The backward error test of §2 holds, recomputed here independently of the solver.
+  LaplacianOperator<T> op(L);
+  ConvergenceTest<T> test(op, 0);
+  for (Eigen::Index c = 0; c < b.cols(); ++c) {
+    Vec<T> bc = b.col(c), xc = x.col(c), r;
+    bc(L.pinned) = 0;
+    op.residual(bc, xc, r);
+    CHECK(test.converged(norm_inf(r), norm_inf(bc), norm_inf(xc)));
+    CHECK(to_double(T(norm_inf(r) / norm_inf(bc))) <= rep.relative_residual * (1 + 1e-9));
+    CHECK(x(L.pinned, c) == 0);
+  }
+  Mat<T> xd = direct_solve(L, b);
+  double kappa = condition_estimate(L);
+  T err = max_abs<T>(x - xd) / max_abs<T>(xd);
+  MESSAGE(std::string(ScalarTraits<T>::name()) << " " << ScalarTraits<T>::bits() << " bits, n = " << L.num_vertices
+          << ": " << rep.method << ", " << rep.iterations << " steps, rel. residual "
+          << rep.relative_residual << ", |x - x_direct|/|x| = " << to_double(err)
+          << ", kappa ~ " << kappa);
+  CHECK(to_double(err) <= 1000 * kappa * to_double(unit_roundoff<T>()));
+  // Refinement must beat plain double by far (the double solution alone has error ~ κ u_double).
+  CHECK(to_double(err) < 1e-3 * kappa * 1.1e-16);
+}
+
+struct MpfrPrecision {
+  int saved;
+  explicit MpfrPrecision(int bits) : saved(mpfr_precision_bits()) { set_mpfr_precision_bits(bits); }
+  ~MpfrPrecision() { set_mpfr_precision_bits(saved); }
+};
+
+}  // namespace
+
+TEST_CASE("refinement: random graph Laplacian, float128 and 256-bit MPFR") {
+  {
+    auto L = random_graph<Float128>(400, 600, 7);
+    check_refinement_against_direct(L, random_rhs<Float128>(400, 2, 11));
+  }
+  {
+    MpfrPrecision prec(256);
+    auto L = random_graph<Mpfr>(400, 600, 7);
+    auto b = random_rhs<Mpfr>(400, 2, 11);
+    check_refinement_against_direct(L, b);
+    RefinementSolver<Mpfr> s;
+    s.factor(L);
+    s.solve(b);
+    CHECK(s.report().relative_residual <= 1e-70);
+  }
+}
+
+TEST_CASE("refinement: bumpy torus cotan Laplacian, float128 and 256-bit MPFR") {
+  {
+    auto L = bumpy_torus<Float128>(30, 20);
+    check_refinement_against_direct(L, random_rhs<Float128>(600, 2, 5));
+  }
+  {
+    MpfrPrecision prec(256);
+    auto L = bumpy_torus<Mpfr>(30, 20);
+    auto b = random_rhs<Mpfr>(600, 2, 5);
+    check_refinement_against_direct(L, b);
+    RefinementSolver<Mpfr> s;
+    s.factor(L);
+    s.solve(b);
+    CHECK(s.report().relative_residual <= 1e-70);
+  }
+}
+
+TEST_CASE("refinement: double and long double reach their own rounding level") {
+  auto Ld = random_graph<double>(300, 400, 3);
+  check_refinement_against_direct(Ld, random_rhs<double>(300, 1, 4));
+  auto Ll = random_graph<long double>(300, 400, 3);
+  RefinementSolver<long double> s;
+  s.factor(Ll);
+  Mat<long double> b = random_rhs<long double>(300, 1, 4);
+  Mat<long double> x = s.solve(b), xd = direct_solve(Ll, b);
+  CHECK(s.report().converged);
+  CHECK(to_double(max_abs<long double>(x - xd) / max_abs<long double>(xd)) <=
+        1000 * condition_estimate(Ll) * to_double(unit_roundoff<long double>()));
+}
+
+TEST_CASE("refinement: an explicit tolerance is honoured; a zero right-hand side gives zero") {
+  MpfrPrecision prec(128);
+  auto L = random_graph<Mpfr>(200, 300, 9);
+  SolverOptions o;
+  o.tolerance = 1e-30;
+  RefinementSolver<Mpfr> s(o);
+  s.factor(L);
+  Mat<Mpfr> b = random_rhs<Mpfr>(200, 1, 2);
+  b.conservativeResize(200, 2);
+  for (int i = 0; i < 200; ++i) b(i, 1) = 0;
+  Mat<Mpfr> x = s.solve(b);
+  CHECK(s.report().relative_residual <= 1e-30);
+  CHECK(s.refinement_steps()[0] >= 2);  // 1e-30 is beyond one double step
+  CHECK(s.refinement_steps()[1] == 0);
+  CHECK(max_abs<Mpfr>(x.col(1)) == 0);
+}
+
+/// A cycle whose one negative edge nearly cancels the series conductance of the others, so that
+/// L_pinned has λmin ∝ δ: rounding the weights to double moves λmin by O(n u_double / δ)
+/// relative to itself, so refinement contracts slowly (δ = 1e-13: a step fails to halve the
+/// residual) or the double matrix is even indefinite (δ = 1e-15) (proofs/precision.md §3).
+template <class T>
+WeightedLaplacian<T> nearly_singular_cycle(int n, const T& delta) {
+  WeightedLaplacian<T> L;
+  L.num_vertices = n;
+  L.pinned = 0;
+  T series_resistance = 0;
+  for (int v = 1; v < n; ++v) {
+    T w = T(1 + v % 5) / T(3);
+    L.edges.push_back({v - 1, v});
+    L.weights.push_back(w);
+    series_resistance += 1 / w;
+  }
+  // The edge (n-1, 0) in parallel with the path 0..n-1: total conductance δ / R.
+  L.edges.push_back({n - 1, 0});
+  L.weights.push_back(-(1 - delta) / series_resistance);
+  return L;
+}
+
+TEST_CASE("refinement: stagnation on an ill-conditioned system falls back to CG over T") {
+  MpfrPrecision prec(256);
+  auto L = nearly_singular_cycle<Mpfr>(40, Mpfr("1e-13"));
+  double kappa_u = condition_estimate(L) * 1.1e-16;
+  MESSAGE("nearly singular cycle: kappa * u_double ~ " << kappa_u);
+  Mat<Mpfr> b = random_rhs<Mpfr>(40, 1, 8);
+  RefinementSolver<Mpfr> s;
+  s.factor(L);
+  Mat<Mpfr> x = s.solve(b);
+  SolveReport rep = s.report();
+  MESSAGE(rep.method << ": " << rep.note << "; rel. residual " << rep.relative_residual);
+  CHECK(rep.converged);
+  CHECK(s.fallback_cg_iterations()[0] > 0);
+  CHECK(kappa_u > 0.01);  // the premise: far from the κ u_double << 1 regime
+  CHECK(rep.note.find("CG") != std::string::npos);
+  LaplacianOperator<Mpfr> op(L);
+  ConvergenceTest<Mpfr> test(op, 0);
+  Vec<Mpfr> bc = b.col(0), xc = x.col(0), r;
+  bc(0) = 0;
+  op.residual(bc, xc, r);
+  CHECK(test.converged(norm_inf(r), norm_inf(bc), norm_inf(xc)));
+  Mat<Mpfr> xd = direct_solve(L, b);
+  CHECK(to_double(Mpfr(max_abs<Mpfr>(x - xd) / max_abs<Mpfr>(xd))) <=
+        1000 * condition_estimate(L) * to_double(unit_roundoff<Mpfr>()));
+}
+
+TEST_CASE("CgSolver: double-factor and Jacobi preconditioning agree with the direct solve") {
+  auto L = bumpy_torus<Float128>(12, 10);
+  Mat<Float128> b = random_rhs<Float128>(120, 2, 1);
+  Mat<Float128> xd = direct_solve(L, b);
+  double bound = 1000 * condition_estimate(L) * to_double(unit_roundoff<Float128>());
+  for (auto pre : {CgPreconditioner::double_factor, CgPreconditioner::jacobi}) {
+    SolverOptions o;
+    o.max_iterations = 2000;
+    CgSolver<Float128> s(o, pre);
+    s.factor(L);
+    Mat<Float128> x = s.solve(b);
+    MESSAGE(s.report().method << ": " << s.report().iterations << " iterations");
+    CHECK(s.report().converged);
+    CHECK(to_double(max_abs<Float128>(x - xd) / max_abs<Float128>(xd)) <= bound);
+  }
+}
+
+TEST_CASE("CgSolver: the iteration cap is reported as numerical_failure") {
+  auto L = bumpy_torus<double>(20, 20);
+  SolverOptions o;
+  o.max_iterations = 2;
+  CgSolver<double> s(o, CgPreconditioner::jacobi);
+  s.factor(L);
+  try {
+    s.solve(random_rhs<double>(400, 1, 1));
+    FAIL("expected numerical_failure");
+  } catch (const Error& e) {
+    CHECK(e.code() == ErrorCode::numerical_failure);
+    CHECK(e.element() == "right-hand side 0");
+  }
+}
+
+namespace {
+long peak_rss_kib() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+}  // namespace
+
+TEST_CASE("bench: 1M-face flat torus grid at 256 bits (set PM_BENCH_REFINE=1)") {
+  if (!std::getenv("PM_BENCH_REFINE")) {
+    MESSAGE("skipped: set PM_BENCH_REFINE=1 to run the 1M-face refinement benchmark");
+    return;
+  }
+  MpfrPrecision prec(256);
+  // 1000 x 500 periodic grid, 1M faces; a flat torus with a skewed lattice so weights vary.
+  const int nu = 1000, nv = 500;
+  WeightedLaplacian<Mpfr> L;
+  L.num_vertices = nu * nv;
+  auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  // Lattice steps a = (1, 0), b = (1/3, 1); cell (i, j) has triangles T1 = (0, a, a+b) and
+  // T2 = (0, a+b, b). Edge a lies in T1 (opposite a+b) and in T2 of the cell below (opposite its
+  // 0); edge b in T2 (opposite a+b) and in T1 of the cell to the left (opposite its 0); the
+  // diagonal in T1 (opposite a) and T2 (opposite b).
+  using P2 = std::array<Mpfr, 2>;
+  auto cot_at = [](const P2& p, const P2& q, const P2& r) {
+    Mpfr ux = q[0] - p[0], uy = q[1] - p[1], vx = r[0] - p[0], vy = r[1] - p[1];
+    return Mpfr((ux * vx + uy * vy) / (ux * vy - uy * vx));
+  };
+  const P2 o{Mpfr(0), Mpfr(0)}, a{Mpfr(1), Mpfr(0)}, bb{Mpfr(1) / 3, Mpfr(1)};
+  const P2 ab{a[0] + bb[0], a[1] + bb[1]};
+  const Mpfr w_a = (cot_at(ab, o, a) + cot_at(o, ab, bb)) / 2;
+  const Mpfr w_b = (cot_at(ab, o, bb) + cot_at(o, a, ab)) / 2;
+  const Mpfr w_d = (cot_at(a, o, ab) + cot_at(bb, o, ab)) / 2;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      L.edges.push_back({id(i, j), id(i + 1, j)});
+      L.weights.push_back(w_a);
+      L.edges.push_back({id(i, j), id(i, j + 1)});
+      L.weights.push_back(w_b);
+      L.edges.push_back({id(i, j), id(i + 1, j + 1)});
+      L.weights.push_back(w_d);
+    }
+  // Weights carry a tiny per-edge perturbation so no two weights share a double rounding.
+  for (std::size_t e = 0; e < L.weights.size(); ++e) L.weights[e] *= 1 + Mpfr(static_cast<int>(e % 1000)) / Mpfr("1e7");
+  Mat<Mpfr> b = random_rhs<Mpfr>(L.num_vertices, 2, 3);
+  long rss0 = peak_rss_kib();
+  auto t0 = std::chrono::steady_clock::now();
+  RefinementSolver<Mpfr> s(SolverOptions{});
+  s.factor(L);
+  Mat<Mpfr> x = s.solve(b);
+  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  SolveReport rep = s.report();
+  MESSAGE("1M faces, 256 bits: " << rep.method << ", factor " << rep.factor_seconds << " s, solve "
+          << rep.solve_seconds << " s (2 rhs), total " << secs << " s, steps " << rep.iterations
+          << ", rel. residual " << rep.relative_residual << ", peak RSS " << peak_rss_kib() / 1024
+          << " MiB (before solver: " << rss0 / 1024 << " MiB)");
+  CHECK(rep.converged);
+}
+
+TEST_CASE("refinement: a double matrix that is not positive definite goes to Jacobi CG over T") {
+  MpfrPrecision prec(256);
+  auto L = nearly_singular_cycle<Mpfr>(40, Mpfr("1e-15"));
+  // Premise: the weights rounded to double give an indefinite (or singular) matrix.
+  LaplacianOperator<Mpfr> op(L);
+  DoubleLaplacianFactor f;
+  REQUIRE_FALSE(f.factor(op.num_vertices(), op.edges(), op.weights_double(), op.pinned(), 1 << 30));
+  Mat<Mpfr> b = random_rhs<Mpfr>(40, 1, 8);
+  SolverOptions o;
+  o.max_iterations = 400;
+  RefinementSolver<Mpfr> s(o);
+  s.factor(L);
+  Mat<Mpfr> x = s.solve(b);
+  SolveReport rep = s.report();
+  CHECK(rep.converged);
+  CHECK(rep.method == "cg(mpfr, jacobi)");
+  CHECK(rep.note.find("not numerically positive definite") != std::string::npos);
+  Mat<Mpfr> xd = direct_solve(L, b);
+  CHECK(to_double(Mpfr(max_abs<Mpfr>(x - xd) / max_abs<Mpfr>(xd))) <=
+        1000 * condition_estimate(L) * to_double(unit_roundoff<Mpfr>()));
+}
