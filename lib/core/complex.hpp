@@ -38,8 +38,14 @@ struct Complex {
   static int prev(int h) { return h - h % 3 + (h % 3 + 2) % 3; }
   int tail(int h) const { return he_vertex[h]; }
   int head(int h) const { return he_vertex[next(h)]; }
-  /// +1 when h runs along its edge's orientation, -1 against it.
-  int sign(int h) const { return edge_halfedge[he_edge[h]] == h ? 1 : -1; }
+  /// +1 when h runs along its edge's orientation, -1 against it. Read off the vertices when the
+  /// edge is not a loop (right for the parallel twins of a non-orientable complex too); a loop's
+  /// direction is only known through its canonical half-edge (its twin taken reversed).
+  int sign(int h) const {
+    int c = edge_halfedge[he_edge[h]];
+    if (tail(c) != head(c)) return tail(h) == tail(c) ? 1 : -1;
+    return c == h ? 1 : -1;
+  }
   int edge_tail(int e) const { return tail(edge_halfedge[e]); }
   int edge_head(int e) const { return head(edge_halfedge[e]); }
   bool is_boundary_edge(int e) const { return he_twin[edge_halfedge[e]] < 0; }
