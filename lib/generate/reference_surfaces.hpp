@@ -1,0 +1,120 @@
+// periodmatrix: deterministic generators of reference surfaces with known conformal invariants.
+//
+// Every generator returns a connected pm::Surface whose faces are counter-clockwise for the
+// stated orientation (embedded closed surfaces: the outward normal; planar meshes: +z; intrinsic
+// meshes: the orientation of the plane they are cut from). input_vertex / input_face are the
+// identity numbering. Intrinsic surfaces fill edge_sq_lengths (and edge_sq_length_text where the
+// squared lengths are exact rationals); embedded ones fill positions.
+//
+// Intersection convention: gamma_i . gamma_j = +1 when (tangent gamma_i, tangent gamma_j) is a
+// positively oriented frame at the crossing. Every "a", "b" stated below satisfies a . b = +1,
+// and tau = (integral over b of omega) / (integral over a of omega) for the holomorphic 1-form.
+// Derivations: proofs/reference-surfaces.md.
+#pragma once
+#include <array>
+#include <complex>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/complex.hpp"
+
+namespace pm {
+
+// ----------------------------------------------------------------------------------------------
+// Flat tori (intrinsic)
+
+/// How each grid cell of a flat torus is split into two triangles.
+enum class DiagonalPattern {
+  uniform,      ///< every cell along the diagonal (i,j)-(i+1,j+1)
+  alternating,  ///< checkerboard: (i+j) even as uniform, odd along (i+1,j)-(i,j+1)
+  random        ///< each cell chooses by the seeded generator (deterministic for a seed)
+};
+
+struct FlatTorusOptions {
+  /// Each vertex moves by up to `jitter` grid steps in each lattice direction (uniform, seeded).
+  /// Must be in [0, 0.125): that bound keeps every triangle positively oriented.
+  double jitter = 0.0;
+  std::uint64_t seed = 1;  ///< seed of the generator used for jitter and random diagonals
+  DiagonalPattern diagonals = DiagonalPattern::uniform;
+  /// Builds the grid on the lattice basis (1, tau + shear) instead of (1, tau): the same torus
+  /// (same lattice), but for |shear| >= 1 long obtuse triangles (a non-Delaunay triangulation).
+  int shear = 0;
+};
+
+/// The flat torus C / (Z + tau Z) as an intrinsic Δ-complex: an n x m grid on the lattice basis
+/// (1, tau + shear), each cell split into two triangles; squared edge lengths come from the
+/// lattice vectors (plus jitter). V = n m, E = 3 n m, F = 2 n m; n, m >= 1 (n = m = 1 is a
+/// 1-vertex torus). Orientation: that of C. Cycles: a = the grid row j = 0 (translation by 1),
+/// b = the grid column i = 0 (translation by tau + shear); a . b = +1 and the modulus in this
+/// basis is exactly tau + shear (proofs/reference-surfaces.md, "Flat tori"). Total area Im tau.
+/// edge_sq_length_text holds the exact rational squared lengths of this double input (every
+/// double is a binary rational). Requires tau_im > 0. Throws Error(usage) on bad arguments.
+Surface flat_torus(double tau_re, double tau_im, int n, int m, const FlatTorusOptions& options = {});
+
+/// Same, with tau given exactly as text: an integer, "p/q", or a decimal ("0.5", "-1.25e-1").
+/// edge_sq_length_text then holds the exact squared lengths of the flat metric of this exact tau
+/// (with jitter, the jittered positions are exact binary rationals too). E.g. tau = "1/2" + i "1".
+Surface flat_torus(const std::string& tau_re, const std::string& tau_im, int n, int m,
+                   const FlatTorusOptions& options = {});
+
+/// The 1-vertex Δ-complex torus: the parallelogram [0, 1, 1 + tau, tau] cut along its diagonal
+/// 0 -> 1 + tau; 1 vertex, 3 loop edges, 2 triangles. Same a, b and modulus as flat_torus.
+Surface one_vertex_torus(double tau_re, double tau_im);
+Surface one_vertex_torus(const std::string& tau_re, const std::string& tau_im);
+
+/// Parses an exact rational ("p/q", integer or decimal) and returns its shortest exact text
+/// "p/q" (or "p"). Throws Error(usage) when the text is not such a number.
+std::string canonical_rational_text(const std::string& text);
+
+// ----------------------------------------------------------------------------------------------
+// Embedded closed surfaces
+
+/// Torus of revolution ((R + r cos v) cos u, (R + r cos v) sin u, r sin v), u = 2 pi i / n_u,
+/// v = 2 pi j / n_v, cells split along (i,j)-(i+1,j+1). Faces are counter-clockwise for the
+/// outward normal, because d/du x d/dv is outward. a = parallel (u increasing), b = meridian
+/// (v increasing); a . b = +1; exact modulus tau = i r / sqrt(R^2 - r^2) (R = 2, r = 1:
+/// j = 54000). Requires R > r > 0, n_u, n_v >= 3.
+Surface torus_of_revolution(double R, double r, int n_u, int n_v);
+
+/// An embedded closed surface of genus g >= 1: the boundary of a rounded slab over the planar
+/// domain D = rectangle [0, 2g] x [-1, 1] with its 4 corners rounded (radius 1/2), minus the g
+/// disks |p - (2k+1, 0)| <= 1/2. Top face at z = +1/4, bottom at z = -1/4, joined along every
+/// boundary loop of D by a half-circle wall of radius 1/4 bulging out of D, so the surface is
+/// C^1-like (smooth up to its polyhedral approximation). D is meshed by g structured log-polar
+/// rings (4 * resolution rays per hole, geometric layers), so triangles are nearly
+/// right-isosceles: min angle ~26 degrees at every resolution. Faces are counter-clockwise for
+/// the outward normal. Embedded, deterministic; about (18.5 g + 1.5) resolution^2 faces
+/// (g = 2: resolution 10 gives 3.7k faces, 163 about 1M). Requires 2 <= resolution <= 5000.
+Surface genus_surface(int genus, int resolution);
+
+/// The CLI's built-in surface: genus_surface(2, 10), 3680 faces.
+Surface default_genus2_surface();
+
+// ----------------------------------------------------------------------------------------------
+// Planar open meshes (z = 0, faces counter-clockwise for +z)
+
+/// The annulus r1 <= |z| <= r2: n_angular rays, radii r1 (r2/r1)^(k / n_radial) (geometric, so
+/// cells are conformally uniform), cells split along their shorter diagonal. Two boundary loops.
+/// Its double has tau = i log(r2/r1) / pi with a = a circle |z| = const traversed
+/// counter-clockwise on the top sheet and b = the radial cycle running inward on the top sheet and
+/// outward on the bottom sheet (proofs/reference-surfaces.md, "Doubled annulus").
+/// Requires 0 < r1 < r2, n_radial >= 1, n_angular >= 3.
+Surface planar_annulus(double r1, double r2, int n_radial, int n_angular);
+
+// ----------------------------------------------------------------------------------------------
+// The regular octagon (intrinsic, genus 2, Bolza curve)
+
+/// The Euclidean regular octagon with vertices e^{i pi (2k+1)/8} (circumradius 1, area 2 sqrt 2),
+/// opposite sides glued by translation: a closed flat genus-2 surface whose 8 corners are one
+/// vertex, a cone point of angle 6 pi; conformally the Bolza curve y^2 = x^5 - x
+/// (proofs/reference-surfaces.md, "Regular octagon"). Triangulation: the fan of 8 triangles at
+/// the centre, each split into 4^refinement triangles by midpoint subdivision; then, for
+/// grading > 1, every point within distance 0.45 * side of a corner A moves radially to
+/// A + (p - A) (|p - A| / (0.45 side))^(grading - 1), refining towards the cone point. Lengths come
+/// from the planar coordinates, so the metric is exactly the flat octagon metric. Orientation:
+/// that of the plane. refinement 0: V = 2, E = 12, F = 8. Requires 0 <= refinement <= 10,
+/// grading >= 1.
+Surface regular_octagon_surface(int refinement, double grading = 1.0);
+
+}  // namespace pm

@@ -1,0 +1,99 @@
+// Embedded reference surfaces: proofs/reference-surfaces.md.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "generate/reference_surfaces.hpp"
+#include "surface_metrics.hpp"
+
+using namespace pm;
+using namespace pm::test;
+constexpr double pi = std::numbers::pi;
+
+TEST_CASE("torus of revolution: closed torus, outward, area and volume converge at second order") {
+  const double R = 2, r = 1;
+  double previous_area_error = 0, previous_volume_error = 0;
+  for (int k : {1, 2, 4}) {
+    Surface s = torus_of_revolution(R, r, 24 * k, 12 * k);
+    const Complex& c = s.complex;
+    c.check_invariants();
+    CHECK(every_halfedge_twinned(c));
+    CHECK(c.euler_characteristic() == 0);
+    CHECK(genus(c, 0) == 1);
+    double volume = signed_volume(s);
+    CHECK(volume > 0);
+    double area_error = std::fabs(total_area(c, s.squared_lengths_double()) - 4 * pi * pi * R * r);
+    double volume_error = std::fabs(volume - 2 * pi * pi * R * r * r);
+    if (k > 1) {
+      // Inscribed polyhedra: errors O(h^2), so halving h divides them by ~4.
+      CHECK(area_error < previous_area_error / 3);
+      CHECK(volume_error < previous_volume_error / 3);
+    }
+    previous_area_error = area_error, previous_volume_error = volume_error;
+  }
+  CHECK(same_surface_arrays(torus_of_revolution(2, 1, 10, 6), torus_of_revolution(2, 1, 10, 6)));
+  CHECK_THROWS_AS(torus_of_revolution(1, 2, 10, 10), Error);
+}
+
+TEST_CASE("genus_surface: closed, exact genus, outward, well-shaped, deterministic") {
+  for (int g : {1, 2, 3})
+    for (int res : {2, 3, 8}) {
+      CAPTURE(g);
+      CAPTURE(res);
+      Surface s = genus_surface(g, res);
+      const Complex& c = s.complex;
+      c.check_invariants();
+      CHECK(c.orientable);
+      CHECK(every_halfedge_twinned(c));
+      CHECK(c.euler_characteristic() == 2 - 2 * g);
+      CHECK(genus(c, 0) == g);
+      CHECK(connected_components(c).size() == 1);
+      CHECK(signed_volume(s) > 0);
+      auto sq = s.squared_lengths_double();
+      for (int f = 0; f < c.num_faces(); ++f) CHECK(face_area(c, sq, f) > 0);
+      if (res >= 8) CHECK(min_angle(c, sq) > 20 * pi / 180);
+    }
+  CHECK(same_surface_arrays(genus_surface(3, 5), genus_surface(3, 5)));
+}
+
+TEST_CASE("genus_surface: the enclosed volume converges at second order to the smooth slab's") {
+  // Genus 1: D has area 4 - 4 (1 - pi/4) (1/2)^2 - pi/4 = 3 and outer perimeter 4 + pi. The
+  // solid is the slab D x [-e, e] plus half-disks of radius e swept along the boundary (Pappus:
+  // the centroid of a half-disk lies 4e/(3 pi) beyond its diameter): outward along the convex
+  // outer curve (centroid path P + 2 pi 4e/(3 pi)), inward along the hole (radius 1/2 - 4e/(3 pi)).
+  const double e = 0.25, half_disk = pi * e * e / 2;
+  const double exact = 2 * e * 3 + half_disk * (4 + pi + 8 * e / 3) + half_disk * 2 * pi * (0.5 - 4 * e / (3 * pi));
+  double previous_error = 0;
+  for (int res : {8, 16, 32}) {
+    double error = std::fabs(signed_volume(genus_surface(1, res)) - exact);
+    if (res > 8) CHECK(error < previous_error / 3);
+    previous_error = error;
+  }
+  CHECK(previous_error < 0.01 * exact);
+}
+
+TEST_CASE("default genus-2 surface is small") {
+  Surface s = default_genus2_surface();
+  CHECK(s.complex.num_faces() >= 2000);
+  CHECK(s.complex.num_faces() <= 5000);
+  CHECK(genus(s.complex, 0) == 2);
+}
+
+TEST_CASE("planar annulus: two boundary loops, counter-clockwise, area converges") {
+  Surface s = planar_annulus(1.0, 3.0, 8, 64);
+  const Complex& c = s.complex;
+  c.check_invariants();
+  CHECK(c.euler_characteristic() == 0);
+  CHECK(boundary_loop_count(c) == 2);
+  CHECK(genus(c, 2) == 0);
+  for (int f = 0; f < c.num_faces(); ++f) {
+    const auto &p = s.positions[c.he_vertex[3 * f]], &q = s.positions[c.he_vertex[3 * f + 1]],
+               &r = s.positions[c.he_vertex[3 * f + 2]];
+    CHECK((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]) > 0);
+  }
+  // Inscribed polygons: area = (n/2) sin(2 pi / n) (r2^2 - r1^2) exactly.
+  double polygon = 64 / 2.0 * std::sin(2 * pi / 64) * (9.0 - 1.0);
+  CHECK(total_area(c, s.squared_lengths_double()) == doctest::Approx(polygon).epsilon(1e-12));
+}
