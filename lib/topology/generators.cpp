@@ -179,14 +179,12 @@ GeneratorSystem greedy_generators(const Complex& c, const std::vector<double>& l
   for (int v = 0; v < V; ++v)
     if (t.parent_halfedge[v] >= 0) in_tree[c.he_edge[t.parent_halfedge[v]]] = 1;
   // Maximum-weight spanning tree of the dual graph on the edges not in T (Kruskal).
-  std::vector<int> candidates;
-  std::vector<double> weight(E, 0);
+  std::vector<std::pair<double, int>> candidates;  // (loop length, edge)
   for (int e = 0; e < E; ++e)
-    if (!in_tree[e]) {
-      candidates.push_back(e);
-      weight[e] = dist[c.edge_tail(e)] + len[e] + dist[c.edge_head(e)];
-    }
-  std::stable_sort(candidates.begin(), candidates.end(), [&](int a, int b) { return weight[a] > weight[b]; });
+    if (!in_tree[e]) candidates.emplace_back(dist[c.edge_tail(e)] + len[e] + dist[c.edge_head(e)], e);
+  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
   std::vector<int> parent(c.num_faces());
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int x) {
@@ -194,7 +192,7 @@ GeneratorSystem greedy_generators(const Complex& c, const std::vector<double>& l
     return x;
   };
   std::vector<char> is_cotree(E, 0);
-  for (int e : candidates) {
+  for (auto [weight, e] : candidates) {
     int h = c.edge_halfedge[e];
     int a = find(Complex::face(h)), b = find(Complex::face(c.he_twin[h]));
     if (a == b) continue;

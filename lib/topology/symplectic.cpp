@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "topology/detail.hpp"
 #include "topology/generators.hpp"
 
 namespace pm {
@@ -206,7 +207,7 @@ SymplecticBasis compute_symplectic_basis(const Complex& c, const std::vector<dou
   const int n = 2 * sys.genus;
   out.canonical = true;
   if (n == 0) return out;
-  IntMatrix C = intersection_matrix(c, sys.loops);
+  IntMatrix C = detail::intersection_matrix_unchecked(c, sys.loops);
   IntMatrix P;
   try {
     P = symplectic_change_of_basis(C);
@@ -220,7 +221,7 @@ SymplecticBasis compute_symplectic_basis(const Complex& c, const std::vector<dou
     if (!is_closed_walk(c, w)) throw Error(ErrorCode::internal, "combined cycle is not a closed walk", "cycle " + std::to_string(k));
     out.cycles.push_back(std::move(w));
   }
-  out.intersection = intersection_matrix(c, out.cycles);
+  out.intersection = detail::intersection_matrix_unchecked(c, out.cycles);
   IntMatrix J = symplectic_j(sys.genus);
   if (out.intersection != J) throw Error(ErrorCode::internal, "output cycles: intersection matrix != J");
   IntMatrix Jinv(n, std::vector<std::int64_t>(n, 0));  // J⁻¹ = -J
@@ -244,7 +245,7 @@ SymplecticBasis symplectic_basis_from_walks(const Complex& c, const std::vector<
   out.genus = g;
   out.root_vertex = -1;
   out.cycles = user_cycles;
-  out.intersection = intersection_matrix(c, user_cycles);
+  out.intersection = detail::intersection_matrix_unchecked(c, user_cycles);
   out.canonical = out.intersection == symplectic_j(g);
   if (g == 0) return out;
   IntMatrix P;

@@ -1,5 +1,8 @@
 #include "topology/walk.hpp"
 
+#include "topology/detail.hpp"
+
+#include <algorithm>
 #include <string>
 
 #include "core/error.hpp"
@@ -117,6 +120,11 @@ std::vector<std::int64_t> poincare_dual_cochain(const Complex& c, const Walk& w)
 std::vector<std::vector<std::int64_t>> intersection_matrix(const Complex& c, const std::vector<Walk>& walks) {
   require_closed_orientable_connected(c, "intersection_matrix");
   for (const Walk& w : walks) require_closed_walk(c, w, "intersection_matrix");
+  return detail::intersection_matrix_unchecked(c, walks);
+}
+
+std::vector<std::vector<std::int64_t>> detail::intersection_matrix_unchecked(const Complex& c,
+                                                                             const std::vector<Walk>& walks) {
   const size_t n = walks.size();
   std::vector<std::vector<std::int64_t>> C(n, std::vector<std::int64_t>(n, 0));
   std::vector<std::int64_t> eta(c.num_edges(), 0);  // scratch, reset after each row
@@ -197,7 +205,21 @@ void require_closed_orientable_connected(const Complex& c, const char* what) {
   for (int v : c.he_vertex) used[v] = 1;
   for (int v = 0; v < c.num_vertices; ++v)
     if (!used[v]) throw Error(ErrorCode::usage, std::string(what) + ": isolated vertex", "vertex " + std::to_string(v));
-  if (connected_components(c).size() != 1)
+  std::vector<int> parent(c.num_vertices);
+  for (int v = 0; v < c.num_vertices; ++v) parent[v] = v;
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  int components = c.num_vertices;
+  for (int h = 0; h < c.num_halfedges(); ++h) {
+    int a = find(c.tail(h)), b = find(c.head(h));
+    if (a != b) {
+      parent[std::max(a, b)] = std::min(a, b);
+      --components;
+    }
+  }
+  if (components != 1)
     throw Error(ErrorCode::usage, std::string(what) + ": the surface is not connected (one component expected)");
 }
 

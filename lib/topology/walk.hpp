@@ -73,7 +73,8 @@ std::vector<std::pair<int, int>> left_push_crossings(const Complex& complex, con
 std::vector<std::int64_t> poincare_dual_cochain(const Complex& complex, const Walk& walk);
 
 /// Algebraic intersection number a·b = <η_a, chain(b)> (sign convention above). Exact.
-/// Throws Error(usage) on a walk that is not closed.
+/// Throws Error(usage) on a walk that is not closed. Each call re-checks the surface in O(F);
+/// use intersection_matrix for many pairs.
 std::int64_t intersection_number(const Complex& complex, const Walk& a, const Walk& b);
 
 /// Intersection matrix C_ij = walks[i]·walks[j] ([n×n], alternating). O(n · total length +

@@ -240,3 +240,37 @@ TEST_CASE("walk helpers reject bad input") {
   CHECK(vs.front() == vs.back());
   CHECK(vs.size() == 5);
 }
+
+TEST_CASE("surfaces that are not closed, orientable and connected are rejected with their code") {
+  auto s = torus_grid(4, 4);
+  std::vector<std::array<int, 3>> faces;
+  for (int f = 1; f < s.complex.num_faces(); ++f)
+    faces.push_back({s.complex.he_vertex[3 * f], s.complex.he_vertex[3 * f + 1], s.complex.he_vertex[3 * f + 2]});
+  Complex open = build_complex(s.complex.num_vertices, faces);
+  auto code = [](auto&& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      return e.code();
+    }
+    return ErrorCode::internal;
+  };
+  CHECK(code([&] { greedy_generators(open, std::vector<double>(open.num_edges(), 1.0)); }) == ErrorCode::open_surface);
+  Complex flipped = s.complex;
+  flipped.orientable = false;
+  CHECK(code([&] { intersection_matrix(flipped, {}); }) == ErrorCode::non_orientable);
+  // Two disjoint tori.
+  auto t = torus_grid(3, 3);
+  std::vector<std::array<int, 3>> two;
+  for (int f = 0; f < t.complex.num_faces(); ++f) {
+    std::array<int, 3> a{t.complex.he_vertex[3 * f], t.complex.he_vertex[3 * f + 1], t.complex.he_vertex[3 * f + 2]};
+    two.push_back(a);
+    two.push_back({a[0] + 9, a[1] + 9, a[2] + 9});
+  }
+  Complex disjoint = build_complex(18, two);
+  CHECK(code([&] { seed_generators(disjoint); }) == ErrorCode::usage);
+  CHECK(code([&] { greedy_generators(s.complex, s.lengths, 99); }) == ErrorCode::usage);
+  std::vector<double> bad = s.lengths;
+  bad[3] = 0;
+  CHECK(code([&] { greedy_generators(s.complex, bad); }) == ErrorCode::invalid_length);
+}
