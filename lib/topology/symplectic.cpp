@@ -134,15 +134,35 @@ IntMatrix symplectic_change_of_basis(const IntMatrix& C) {
   for (size_t i = 0; i < n; ++i) remaining[i] = i;
   std::vector<size_t> as, bs;
   while (!remaining.empty()) {
+    // Pivot: the remaining vector pairing nonzero with the fewest others (ties: lowest index),
+    // so the orthogonalisation below touches few vectors and the combined loops stay short.
+    auto nonzeros = [&](size_t u) {
+      int k = 0;
+      for (size_t w : remaining) k += r.G[u][w] != 0;
+      return k;
+    };
     size_t x = remaining.front();
-    std::vector<size_t> others(remaining.begin() + 1, remaining.end());
-    // Prefer an existing partner with pairing ±1; otherwise Euclid on the pairings <x, w>
-    // (unimodular column operations among the others) until a single one, ±gcd, is nonzero.
+    int x_nonzeros = nonzeros(x);
+    for (size_t u : remaining)
+      if (int k = nonzeros(u); k < x_nonzeros) {
+        x = u;
+        x_nonzeros = k;
+      }
+    std::vector<size_t> others;
+    for (size_t u : remaining)
+      if (u != x) others.push_back(u);
+    // Prefer an existing partner with pairing ±1 (again the one pairing with the fewest others);
+    // otherwise Euclid on the pairings <x, w> (unimodular column operations among the others)
+    // until a single one, ±gcd, is nonzero.
     long partner = -1;
+    int partner_nonzeros = 0;
     for (size_t w : others)
       if (std::llabs(r.G[x][w]) == 1) {
-        partner = static_cast<long>(w);
-        break;
+        int k = nonzeros(w);
+        if (partner < 0 || k < partner_nonzeros) {
+          partner = static_cast<long>(w);
+          partner_nonzeros = k;
+        }
       }
     while (partner < 0) {
       long best = -1;

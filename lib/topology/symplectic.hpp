@@ -37,9 +37,9 @@ IntMatrix symplectic_j(int genus);
 BigInt exact_determinant(const IntMatrix& m);
 
 /// For an alternating unimodular integer matrix C ([2g×2g]), an integer P with Pᵀ C P = J, by
-/// symplectic Gram-Schmidt over Z (proofs/symplectic.md, Theorem 1). Columns of P: the new
-/// basis a_1..a_g, b_1..b_g in terms of the old one. Pivots in index order, preferring an
-/// existing partner with pairing ±1. Throws Error(usage) when C is not alternating or not
+/// symplectic Gram-Schmidt over Z (proofs/symplectic.md, Theorem 2). Columns of P: the new
+/// basis a_1..a_g, b_1..b_g in terms of the old one. Pivot: the vector with the fewest nonzero
+/// pairings (ties: lowest index), partner an existing one with pairing ±1 when there is one. Throws Error(usage) when C is not alternating or not
 /// unimodular, Error(internal) on int64 overflow of an entry of P.
 IntMatrix symplectic_change_of_basis(const IntMatrix& C);
 

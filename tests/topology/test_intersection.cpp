@@ -100,6 +100,26 @@ TEST_CASE("intersection numbers are invariant under homologous deformation (face
     }
     w = d;
   }
+  // Spurs (out along an edge and straight back: a full-turn sector at the tip and at the base).
+  for (int round = 0; round < 6; ++round) {
+    size_t k = (round * 7) % w.size();
+    int v = c.tail(step_halfedge(c, w[k]));
+    int h = c.he_twin[Complex::prev(step_halfedge(c, w[k]))];  // some other edge-end at v
+    for (int t = 0; t < round; ++t) h = c.he_twin[Complex::prev(h)];
+    REQUIRE(c.tail(h) == v);
+    Walk spur(w.begin(), w.begin() + k);
+    spur.push_back({c.he_edge[h], c.sign(h)});
+    spur.push_back({c.he_edge[h], -c.sign(h)});
+    spur.insert(spur.end(), w.begin() + k, w.end());
+    REQUIRE(is_closed_walk(c, spur));
+    for (const Walk& p : probes) {
+      CHECK(intersection_number(c, spur, p) == intersection_number(c, w, p));
+      CHECK(intersection_number(c, p, spur) == intersection_number(c, p, w));
+    }
+    CHECK(intersection_number(c, spur, spur) == 0);
+    CHECK(intersection_number(c, spur, w) == 0);
+    w = spur;
+  }
   // The deformed walk crosses the probes' edges and shares vertices with them many times.
   check_wedge_equals_intersection(c, {w, a, b, torus_row(c, n, 3)});
 }

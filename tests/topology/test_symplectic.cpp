@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 
 #include "test_surfaces.hpp"
@@ -252,10 +253,13 @@ TEST_CASE("reference meshes: eight.off (genus 2) and cheese.off (genus 133)") {
 TEST_CASE("timing: ~1M-face genus-2 polycube surface") {
   auto s = polycube_genus(2, 100);  // unit faces split 100 x 100: 1,000,000 faces
   auto t0 = std::chrono::steady_clock::now();
+  std::clock_t c0 = std::clock();
   SymplecticBasis B = compute_symplectic_basis(s.complex, s.lengths);
+  double cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
   double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   size_t length = 0;
   for (const Walk& w : B.cycles) length += w.size();
-  MESSAGE("polycube genus 2: F = " << s.complex.num_faces() << ", basis in " << ms << " ms, total cycle length " << length);
+  MESSAGE("polycube genus 2: F = " << s.complex.num_faces() << ", basis in " << ms << " ms wall, " << cpu_ms
+                                   << " ms cpu, total cycle length " << length);
   CHECK(B.intersection == symplectic_j(2));
 }
