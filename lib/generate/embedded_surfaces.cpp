@@ -2,7 +2,6 @@
 // Proofs: proofs/reference-surfaces.md.
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numbers>
 #include <numeric>
 
@@ -157,13 +156,14 @@ Surface genus_surface(int genus, int resolution) {
   const int VD = (int)xy.size();
 
   // Boundary of D: directed edges without their reverse; D lies to their left.
-  std::map<std::pair<int, int>, int> directed;
+  std::vector<std::pair<int, int>> directed;
   for (auto& t : planar)
-    for (int c = 0; c < 3; ++c) directed[{t[c], t[(c + 1) % 3]}] = 1;
+    for (int c = 0; c < 3; ++c) directed.push_back({t[c], t[(c + 1) % 3]});
+  std::sort(directed.begin(), directed.end());
   std::vector<int> boundary_next(VD, -1), boundary_prev(VD, -1);
   std::vector<std::pair<int, int>> boundary_edges;
-  for (auto& [edge, unused] : directed) {
-    if (directed.count({edge.second, edge.first})) continue;
+  for (auto& edge : directed) {
+    if (std::binary_search(directed.begin(), directed.end(), std::make_pair(edge.second, edge.first))) continue;
     if (boundary_next[edge.first] >= 0 || boundary_prev[edge.second] >= 0)
       throw Error(ErrorCode::internal, "genus_surface: planar boundary is not a set of simple loops");
     boundary_next[edge.first] = edge.second;

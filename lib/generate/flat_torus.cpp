@@ -6,6 +6,7 @@
 #include <boost/multiprecision/gmp.hpp>
 #include <cctype>
 #include <cmath>
+#include <map>
 
 #include "core/error.hpp"
 #include "generate/lifted_mesh.hpp"
@@ -149,13 +150,25 @@ Surface flat_torus_exact(const ExactRational& tau_re, const ExactRational& tau_i
   Surface& s = glued.surface;
   const int E = s.complex.num_edges();
   s.edge_sq_length_text.resize(E);
+  // Without jitter an edge's length depends only on its grid offset: compute each once.
+  std::map<std::pair<int, int>, std::pair<double, std::string>> by_offset;
   for (int e = 0; e < E; ++e) {
     auto [a, b] = glued.edge_lifted[e];
+    std::pair<int, int> offset{b % (n + 1) - a % (n + 1), b / (n + 1) - a / (n + 1)};
+    if (options.jitter == 0) {
+      auto it = by_offset.find(offset);
+      if (it != by_offset.end()) {
+        s.edge_sq_lengths[e] = it->second.first;
+        s.edge_sq_length_text[e] = it->second.second;
+        continue;
+      }
+    }
     ExactRational du = lu[b] - lu[a], dv = lv[b] - lv[a];
     ExactRational dx = du * inv_n + dv * inv_m * b_re, dy = dv * inv_m * tau_im;
     ExactRational sq = dx * dx + dy * dy;
     s.edge_sq_lengths[e] = to_nearest_double(sq);
     s.edge_sq_length_text[e] = rational_text(sq);
+    if (options.jitter == 0) by_offset[offset] = {s.edge_sq_lengths[e], s.edge_sq_length_text[e]};
   }
   return s;
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <numeric>
 #include <utility>
 
@@ -45,13 +44,16 @@ QuotientSurface glue_lifted_mesh(const LiftedMesh& lift) {
       throw Error(ErrorCode::degenerate_face, "generated triangle is not positively oriented", "face " + std::to_string(f));
   }
 
-  std::map<std::pair<int, int>, int> directed;  // lifted (tail, head) -> half-edge
-  for (int h = 0; h < H; ++h)
-    if (!directed.emplace(std::make_pair(lifted_tail(h), lifted_head(h)), h).second)
-      throw Error(ErrorCode::internal, "lifted mesh repeats a directed edge", "half-edge " + std::to_string(h));
+  // Lifted (tail, head, half-edge), sorted: a directed edge's half-edge by binary search.
+  std::vector<std::array<int, 3>> directed(H);
+  for (int h = 0; h < H; ++h) directed[h] = {lifted_tail(h), lifted_head(h), h};
+  std::sort(directed.begin(), directed.end());
+  for (int k = 1; k < H; ++k)
+    if (directed[k][0] == directed[k - 1][0] && directed[k][1] == directed[k - 1][1])
+      throw Error(ErrorCode::internal, "lifted mesh repeats a directed edge", "half-edge " + std::to_string(directed[k][2]));
   auto find_halfedge = [&](int a, int b) {
-    auto it = directed.find({a, b});
-    return it == directed.end() ? -1 : it->second;
+    auto it = std::lower_bound(directed.begin(), directed.end(), std::array<int, 3>{a, b, -1});
+    return it != directed.end() && (*it)[0] == a && (*it)[1] == b ? (*it)[2] : -1;
   };
 
   QuotientSurface out;

@@ -102,6 +102,23 @@ Surface default_genus2_surface();
 /// Requires 0 < r1 < r2, n_radial >= 1, n_angular >= 3.
 Surface planar_annulus(double r1, double r2, int n_radial, int n_angular);
 
+/// A round hole of disk_with_holes.
+struct DiskHole {
+  std::array<double, 2> center;
+  double radius;
+};
+
+/// The unit disk minus the given closed round holes, meshed in z = 0 with mesh size
+/// h = 1 / resolution: every circle sampled uniformly (at least 16 samples outside, 8 per hole,
+/// spacing <= h, counter-clockwise from angle 0), interior points on a triangular lattice of
+/// spacing h kept at distance >= 0.75 h from every circle, Delaunay triangulation, triangles
+/// inside holes or outside the disk dropped. Boundary vertices lie on the circles; the result
+/// tiles the polygon with these vertices exactly. 1 + holes.size() boundary loops; holes = one
+/// concentric hole of radius r is an annulus (double: tau = i log(1/r) / pi, see planar_annulus).
+/// Requires resolution in [4, 4000], each hole inside the disk with a gap >= 2h to the circle
+/// and to every other hole, radius >= h; otherwise Error(usage).
+Surface disk_with_holes(const std::vector<DiskHole>& holes, int resolution);
+
 // ----------------------------------------------------------------------------------------------
 // The regular octagon (intrinsic, genus 2, Bolza curve)
 

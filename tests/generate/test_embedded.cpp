@@ -97,3 +97,47 @@ TEST_CASE("planar annulus: two boundary loops, counter-clockwise, area converges
   double polygon = 64 / 2.0 * std::sin(2 * pi / 64) * (9.0 - 1.0);
   CHECK(total_area(c, s.squared_lengths_double()) == doctest::Approx(polygon).epsilon(1e-12));
 }
+
+TEST_CASE("disk_with_holes: planar domain of the right topology, tiling the polygon, Delaunay") {
+  std::vector<DiskHole> holes = {{{-0.4, 0.1}, 0.25}, {{0.35, -0.2}, 0.2}, {{0.2, 0.55}, 0.12}};
+  for (int k = 0; k <= 3; ++k) {
+    std::vector<DiskHole> some(holes.begin(), holes.begin() + k);
+    const int res = 24;
+    Surface s = disk_with_holes(some, res);
+    const Complex& c = s.complex;
+    c.check_invariants();
+    CHECK(c.euler_characteristic() == 1 - k);
+    CHECK(boundary_loop_count(c) == k + 1);
+    CHECK(genus(c, k + 1) == 0);
+    CHECK(connected_components(c).size() == 1);
+    // Counter-clockwise for +z, and the triangles tile the polygon: area = outer inscribed
+    // polygon minus the hole polygons (n/2) r^2 sin(2 pi / n), n = max(min, ceil(2 pi r res)).
+    double polygon = 0;
+    auto poly = [&](double r, int minimum) {
+      int n = std::max(minimum, (int)std::ceil(2 * pi * r * res));
+      return n / 2.0 * r * r * std::sin(2 * pi / n);
+    };
+    polygon += poly(1.0, 16);
+    for (auto& H : some) polygon -= poly(H.radius, 8);
+    for (int f = 0; f < c.num_faces(); ++f) {
+      const auto &p = s.positions[c.he_vertex[3 * f]], &q = s.positions[c.he_vertex[3 * f + 1]],
+                 &r = s.positions[c.he_vertex[3 * f + 2]];
+      CHECK((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]) > 0);
+    }
+    auto sq = s.squared_lengths_double();
+    CHECK(total_area(c, sq) == doctest::Approx(polygon).epsilon(1e-12));
+    // Delaunay: at every interior edge the two opposite angles sum to at most pi.
+    auto opposite_angle = [&](int h) {
+      double a = sq[c.he_edge[h]], b = sq[c.he_edge[Complex::next(h)]], d = sq[c.he_edge[Complex::prev(h)]];
+      return std::acos((b + d - a) / (2 * std::sqrt(b * d)));
+    };
+    int violations = 0;
+    for (int h = 0; h < c.num_halfedges(); ++h)
+      if (c.he_twin[h] > h && opposite_angle(h) + opposite_angle(c.he_twin[h]) > pi + 1e-9) ++violations;
+    CHECK(violations == 0);
+    CHECK(min_angle(c, sq) > 15 * pi / 180);
+  }
+  CHECK(same_surface_arrays(disk_with_holes(holes, 16), disk_with_holes(holes, 16)));
+  CHECK_THROWS_AS(disk_with_holes({{{0.9, 0.0}, 0.2}}, 16), Error);
+  CHECK_THROWS_AS(disk_with_holes({{{0.0, 0.0}, 0.3}, {{0.35, 0.0}, 0.1}}, 16), Error);
+}
