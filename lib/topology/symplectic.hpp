@@ -49,6 +49,9 @@ IntMatrix symplectic_change_of_basis(const IntMatrix& C);
 /// h_k = Σ_j (J⁻¹)_kj η_j with η_j the Poincaré duals of the output cycles. Verifies
 /// (always) intersection == J and Kronecker duality, else Error(internal).
 /// edge_lengths: [E] lengths (not squared). Deterministic. O(E log E + g·(total loop length)).
+/// Throws Error(open_surface | non_orientable | usage) unless the complex is closed, orientable and
+/// connected, Error(invalid_length) on a non-positive or non-finite length, Error(usage) on a bad
+/// root vertex.
 SymplecticBasis compute_symplectic_basis(const Complex& complex, const std::vector<double>& edge_lengths,
                                          const BasisOptions& options = {});
 

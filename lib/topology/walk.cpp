@@ -141,7 +141,8 @@ std::int64_t intersection_number(const Complex& c, const Walk& a, const Walk& b)
   return intersection_matrix(c, {a, b})[0][1];
 }
 
-std::int64_t evaluate_cochain(const Complex&, const std::vector<std::int64_t>& x, const Walk& w) {
+std::int64_t evaluate_cochain(const Complex& c, const std::vector<std::int64_t>& x, const Walk& w) {
+  if ((int)x.size() != c.num_edges()) throw Error(ErrorCode::usage, "evaluate_cochain: cochain size differs from the edge count");
   std::int64_t sum = 0;
   for (const WalkStep& s : w) sum = checked_add(sum, checked_mul(s.dir, x[s.edge]));
   return sum;

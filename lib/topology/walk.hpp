@@ -83,7 +83,8 @@ std::vector<std::vector<std::int64_t>> intersection_matrix(const Complex& comple
                                                            const std::vector<Walk>& walks);
 
 /// <x, walk>: the value of the [E] cochain x on the walk's chain. Exact (throws Error(internal)
-/// on int64 overflow).
+/// on int64 overflow, Error(usage) when x does not have E entries). Precondition: the steps name
+/// existing edges (is_closed_walk).
 std::int64_t evaluate_cochain(const Complex& complex, const std::vector<std::int64_t>& x,
                               const Walk& walk);
 

@@ -221,13 +221,14 @@ TEST_CASE("user cycles: basis check, non-canonical C reported, duals Kronecker")
   check_kronecker_system(o.complex, Ob.cycles, Ob.dual_cochains);
 }
 
-TEST_CASE("reference meshes: eight.off (genus 2) and cheese.off (genus 133)") {
+TEST_CASE("reference meshes: eight, elephant, kitten, fertility, botijo, seahorse, cheese") {
   const std::string dir = std::string(PM_SHARED_DIR) + "/meshes";
   if (!std::filesystem::exists(dir)) {
     MESSAGE("skipping: " << dir << " absent");
     return;
   }
-  for (auto [file, genus] : {std::pair<const char*, int>{"eight.off", 2}, {"cheese.off", 133}}) {
+  for (auto [file, genus] : {std::pair<const char*, int>{"eight.off", 2}, {"elephant.off", 3}, {"kitten.nv40k.off", 1},
+                             {"fertility.off", 4}, {"botijo.off", 5}, {"seahorse2_100K.off", 8}, {"cheese.off", 133}}) {
     TestSurface s;
     if (!read_off(dir + "/" + file, s)) {
       MESSAGE("skipping " << file << ": not readable by the local OFF reader");
@@ -242,6 +243,12 @@ TEST_CASE("reference meshes: eight.off (genus 2) and cheese.off (genus 133)") {
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     MESSAGE(std::string(file) << ": F = " << s.complex.num_faces() << ", genus " << B.genus << ", basis in " << ms << " ms");
     CHECK(B.genus == genus);
+    if (genus <= 8) {
+      check_canonical_basis(s.complex, B, genus);  // including the exact wedge checks
+      auto seed = seed_generators(s.complex);
+      check_kronecker_system(s.complex, seed.loops, seed.duals);
+      continue;
+    }
     CHECK(intersection_matrix(s.complex, B.cycles) == symplectic_j(genus));
     for (int k = 0; k < 2 * genus; ++k) {
       CHECK(is_closed_cochain(s.complex, B.dual_cochains[k]));
