@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "core/error.hpp"
 
@@ -10,8 +11,14 @@ namespace {
 
 using Point = std::array<double, 2>;
 
-double orient(const Point& a, const Point& b, const Point& c) {
+double orient_raw(const Point& a, const Point& b, const Point& c) {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+/// Side of c relative to the line a -> b (> 0: left). Evaluated in a canonical order of a and b,
+/// so the two triangles on either side of an edge always agree (exactly opposite signs).
+double orient(const Point& a, const Point& b, const Point& c) {
+  return (a < b) ? orient_raw(a, b, c) : -orient_raw(b, a, c);
 }
 
 /// > 0 when d lies inside the circumcircle of the counter-clockwise triangle abc.
@@ -29,10 +36,18 @@ struct Triangle {
 
 }  // namespace
 
-std::vector<std::array<int, 3>> delaunay_triangulation(const std::vector<Point>& input) {
+std::vector<std::array<int, 3>> delaunay_triangulation(const std::vector<Point>& input,
+                                                       const std::vector<int>& insertion_order) {
   const int n = static_cast<int>(input.size());
   if (n < 3) return {};
-  std::vector<Point> pts = input;
+  std::vector<int> order = insertion_order;
+  if (order.empty()) {
+    order.resize(n);
+    std::iota(order.begin(), order.end(), 0);
+  }
+  if ((int)order.size() != n) throw Error(ErrorCode::internal, "Delaunay insertion order is not a permutation");
+  std::vector<Point> pts(n);
+  for (int k = 0; k < n; ++k) pts[k] = input[order[k]];
   double lo_x = pts[0][0], hi_x = lo_x, lo_y = pts[0][1], hi_y = lo_y;
   for (auto& p : pts) {
     lo_x = std::min(lo_x, p[0]), hi_x = std::max(hi_x, p[0]);
@@ -51,16 +66,32 @@ std::vector<std::array<int, 3>> delaunay_triangulation(const std::vector<Point>&
   for (int p = 0; p < n; ++p) {
     const Point& q = pts[p];
     // Visibility walk to a triangle containing q.
+    // The edge tested first rotates with the step count (a deterministic "stochastic walk"),
+    // which cannot cycle forever; after too many steps fall back to a scan.
     int t = last;
-    for (long steps = 0;; ++steps) {
-      if (steps > 4L * (long)tri.size() + 16) throw Error(ErrorCode::internal, "Delaunay walk does not terminate");
+    bool found = false;
+    for (long steps = 0; steps < 64L + 4 * (long)std::sqrt((double)tri.size()) * 8; ++steps) {
       int next = -1;
-      for (int i = 0; i < 3 && next < 0; ++i) {
+      for (int k = 0; k < 3 && next < 0; ++k) {
+        int i = (k + steps) % 3;
         const auto& T = tri[t];
         if (orient(pts[T.v[(i + 1) % 3]], pts[T.v[(i + 2) % 3]], q) < 0) next = T.nb[i];
       }
-      if (next < 0) break;
+      if (next < 0) {
+        found = true;
+        break;
+      }
       t = next;
+    }
+    if (!found) {
+      t = -1;
+      for (int s = 0; s < (int)tri.size() && t < 0; ++s) {
+        const auto& T = tri[s];
+        if (T.alive && orient(pts[T.v[0]], pts[T.v[1]], q) >= 0 && orient(pts[T.v[1]], pts[T.v[2]], q) >= 0 &&
+            orient(pts[T.v[2]], pts[T.v[0]], q) >= 0)
+          t = s;
+      }
+      if (t < 0) throw Error(ErrorCode::internal, "Delaunay point location failed");
     }
     // Cavity: the connected triangles whose circumcircle contains q.
     in_cavity.resize(tri.size(), 0);
@@ -112,7 +143,7 @@ std::vector<std::array<int, 3>> delaunay_triangulation(const std::vector<Point>&
   }
   std::vector<std::array<int, 3>> out;
   for (auto& T : tri)
-    if (T.alive && T.v[0] < n && T.v[1] < n && T.v[2] < n) out.push_back(T.v);
+    if (T.alive && T.v[0] < n && T.v[1] < n && T.v[2] < n) out.push_back({order[T.v[0]], order[T.v[1]], order[T.v[2]]});
   return out;
 }
 

@@ -50,7 +50,12 @@ Surface disk_with_holes(const std::vector<DiskHole>& holes, int resolution) {
       for (const auto& H : holes) keep = keep && std::hypot(p[0] - H.center[0], p[1] - H.center[1]) - H.radius >= 0.75 * h;
       if (keep) pts.push_back(p);
     }
-  auto triangles = generate_detail::delaunay_triangulation(pts);
+  // Interior points (lattice, hole centres) first, then the circle samples (see the predicate
+  // note of delaunay_triangulation).
+  std::vector<int> order;
+  for (int v = circle_range.back().first + circle_range.back().second; v < (int)pts.size(); ++v) order.push_back(v);
+  for (int v = 0; v < circle_range.back().first + circle_range.back().second; ++v) order.push_back(v);
+  auto triangles = generate_detail::delaunay_triangulation(pts, order);
 
   auto inside_domain = [&](double x, double y) {
     if (std::hypot(x, y) >= 1) return false;

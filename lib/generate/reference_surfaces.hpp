@@ -134,4 +134,23 @@ Surface disk_with_holes(const std::vector<DiskHole>& holes, int resolution);
 /// grading >= 1.
 Surface regular_octagon_surface(int refinement, double grading = 1.0);
 
+// ----------------------------------------------------------------------------------------------
+// Hyperelliptic curves (intrinsic)
+
+/// The hyperelliptic curve y^2 = prod_k (x - e_k) (an even number >= 2 of distinct finite branch
+/// points; infinity is not one; genus (#e - 2) / 2) as a polyhedral double cover. Base: the
+/// affinely normalised points xi_k = (e_k - c) / S (c their mean, S their largest distance to c)
+/// lie in the unit disk; the base sphere is the regular N-gon inscribed in |xi| = 3, doubled
+/// (glued to its mirror copy along the boundary), triangulated by Delaunay with mesh size
+/// h = 1 / resolution (branch points and the slits [xi_1, xi_2], [xi_3, xi_4], ... are made of mesh
+/// vertices and edges); for grading > 1, rings of radii 0.5 h grading^-k (k < log 8 / log grading)
+/// around each branch point refine it 16-fold. Two sheets, glued crosswise along the slits.
+/// The flat base is conformally CP^1 with the branch points at phi(xi_k), phi the Riemann map of
+/// the N-gon, phi(z) = z (1 + O(3^-N)) by the N-fold symmetry, N >= 6 pi resolution: so the cover
+/// is conformally the curve up to that (negligible) error (proofs/reference-surfaces.md,
+/// "Hyperelliptic covers"). Orientation: that of the xi-plane on the top disk. Branch vertices
+/// have angle 4 pi. Slits must be 2h apart; branch points 2h apart. Throws Error(usage).
+Surface hyperelliptic_cover(const std::vector<std::complex<double>>& branch_points, int resolution,
+                            double grading = 1.0);
+
 }  // namespace pm
