@@ -28,6 +28,7 @@ class RefinementSolver : public SpdSolver<T> {
   /// options.cholmod_threshold.
   explicit RefinementSolver(const SolverOptions& options = {});
   ~RefinementSolver() override;
+  /// For Mpfr, factor() and solve() must run at the same MPFR precision (set_mpfr_precision_bits).
   void factor(const WeightedLaplacian<T>& L) override;
   /// Throws Error(numerical_failure, ..., "right-hand side c") if neither refinement nor the CG
   /// fallback reaches the tolerance.

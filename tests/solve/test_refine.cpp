@@ -385,16 +385,16 @@ TEST_CASE("bench: 1M-face flat torus grid at 256 bits (set PM_BENCH_REFINE=1)") 
   WeightedLaplacian<Mpfr> L;
   L.num_vertices = nu * nv;
   auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
-  // Lattice steps a = (1, 0), b = (1/3, 1); cell (i, j) has triangles T1 = (0, a, a+b) and
+  // Lattice steps a = (1, 0), b = (-1/3, 1) (acute triangles, positive weights); cell (i, j) has triangles T1 = (0, a, a+b) and
   // T2 = (0, a+b, b). Edge a lies in T1 (opposite a+b) and in T2 of the cell below (opposite its
   // 0); edge b in T2 (opposite a+b) and in T1 of the cell to the left (opposite its 0); the
   // diagonal in T1 (opposite a) and T2 (opposite b).
   using P2 = std::array<Mpfr, 2>;
   auto cot_at = [](const P2& p, const P2& q, const P2& r) {
     Mpfr ux = q[0] - p[0], uy = q[1] - p[1], vx = r[0] - p[0], vy = r[1] - p[1];
-    return Mpfr((ux * vx + uy * vy) / (ux * vy - uy * vx));
+    return Mpfr((ux * vx + uy * vy) / abs_s(Mpfr(ux * vy - uy * vx)));
   };
-  const P2 o{Mpfr(0), Mpfr(0)}, a{Mpfr(1), Mpfr(0)}, bb{Mpfr(1) / 3, Mpfr(1)};
+  const P2 o{Mpfr(0), Mpfr(0)}, a{Mpfr(1), Mpfr(0)}, bb{Mpfr(-1) / 3, Mpfr(1)};  // all angles acute
   const P2 ab{a[0] + bb[0], a[1] + bb[1]};
   const Mpfr w_a = (cot_at(ab, o, a) + cot_at(o, ab, bb)) / 2;
   const Mpfr w_b = (cot_at(ab, o, bb) + cot_at(o, a, ab)) / 2;
