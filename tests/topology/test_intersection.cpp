@@ -84,6 +84,23 @@ TEST_CASE("flat torus sign convention: horizontal · vertical = +1") {
   check_wedge_equals_intersection(c, {a, b, a2, b3, aa, ab, reversed_walk(b)});
 }
 
+TEST_CASE("flat torus with τ = 1 + i: the diagonal cycle b' = a + b has a·b' = +1") {
+  const int n = 5;
+  auto s = torus_grid(n, n);
+  const Complex& c = s.complex;
+  std::vector<int> row, diagonal;
+  for (int k = 0; k < n; ++k) {
+    row.push_back(k);
+    diagonal.push_back(k + n * k);  // along the triangulation's diagonals, direction 1 + i
+  }
+  Walk a = walk_through(c, row), d = walk_through(c, diagonal);
+  CHECK(intersection_number(c, a, d) == 1);
+  CHECK(intersection_number(c, d, a) == -1);
+  auto C = intersection_matrix(c, {a, d});
+  CHECK(C == std::vector<std::vector<std::int64_t>>{{0, 1}, {-1, 0}});
+  check_wedge_equals_intersection(c, {a, d});
+}
+
 TEST_CASE("intersection numbers are invariant under homologous deformation (face detours)") {
   const int n = 6, m = 5;
   auto s = torus_grid(n, m);
@@ -146,9 +163,10 @@ TEST_CASE("genus-2 octagon Δ-complex: the side loops are a basis with unimodula
   REQUIRE(c.euler_characteristic() == -2);
   std::vector<Walk> sides{{{8, 1}}, {{10, 1}}, {{9, 1}}, {{11, 1}}};  // a1, a2, b1, b2
   auto C = intersection_matrix(c, sides);
-  // Each handle a_i, b_i pairs to ±1, the two handles are orthogonal.
-  CHECK(std::llabs(C[0][2]) == 1);
-  CHECK(std::llabs(C[1][3]) == 1);
+  // Each handle reads like the square torus (a east along the bottom side, b north along the next
+  // side, then a⁻¹, b⁻¹), so a_i·b_i = +1 as on the flat torus; the two handles are orthogonal.
+  CHECK(C[0][2] == 1);
+  CHECK(C[1][3] == 1);
   CHECK(C[0][1] == 0);
   CHECK(C[0][3] == 0);
   CHECK(C[1][2] == 0);
