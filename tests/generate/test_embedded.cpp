@@ -141,3 +141,50 @@ TEST_CASE("disk_with_holes: planar domain of the right topology, tiling the poly
   CHECK_THROWS_AS(disk_with_holes({{{0.9, 0.0}, 0.2}}, 16), Error);
   CHECK_THROWS_AS(disk_with_holes({{{0.0, 0.0}, 0.3}, {{0.35, 0.0}, 0.1}}, 16), Error);
 }
+
+namespace {
+double orient3d(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
+                const std::array<double, 3>& d) {
+  double u[3], v[3], w[3];
+  for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k], w[k] = d[k] - a[k];
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+// Volumes below 1e-12 (coordinates are O(1)) count as zero: coplanar, so not a crossing here.
+int sign(double x) { return (x > 1e-12) - (x < -1e-12); }
+
+/// Number of (edge, face) pairs without a common vertex where the edge meets the face, among
+/// non-coplanar pairs (coplanar faces of the top and bottom are a planar triangulation by
+/// construction, checked by the positive planar areas). Two triangles of a surface intersect
+/// only if an edge of one meets the other, so zero means embedded up to coplanar contacts.
+int edge_face_crossings(const Surface& s) {
+  const Complex& c = s.complex;
+  const auto& p = s.positions;
+  int crossings = 0;
+  for (int e = 0; e < c.num_edges(); ++e) {
+    int a = c.edge_tail(e), b = c.edge_head(e);
+    for (int f = 0; f < c.num_faces(); ++f) {
+      int x = c.he_vertex[3 * f], y = c.he_vertex[3 * f + 1], z = c.he_vertex[3 * f + 2];
+      if (a == x || a == y || a == z || b == x || b == y || b == z) continue;
+      int sa = sign(orient3d(p[x], p[y], p[z], p[a])), sb = sign(orient3d(p[x], p[y], p[z], p[b]));
+      if (sa == sb) continue;  // both on one side, or coplanar
+      int s1 = sign(orient3d(p[a], p[b], p[x], p[y])), s2 = sign(orient3d(p[a], p[b], p[y], p[z])),
+          s3 = sign(orient3d(p[a], p[b], p[z], p[x]));
+      bool all_nonneg = s1 >= 0 && s2 >= 0 && s3 >= 0, all_nonpos = s1 <= 0 && s2 <= 0 && s3 <= 0;
+      if ((all_nonneg || all_nonpos) && !(s1 == 0 && s2 == 0 && s3 == 0)) ++crossings;
+    }
+  }
+  return crossings;
+}
+}  // namespace
+
+TEST_CASE("genus_surface and torus of revolution are embedded (no edge crosses a face)") {
+  CHECK(edge_face_crossings(genus_surface(1, 3)) == 0);
+  CHECK(edge_face_crossings(genus_surface(2, 3)) == 0);
+  CHECK(edge_face_crossings(genus_surface(3, 2)) == 0);
+  CHECK(edge_face_crossings(torus_of_revolution(2, 1, 16, 8)) == 0);
+  // The test can fail: a torus of revolution with R < r would self-intersect; here a surface
+  // with a face pushed through another.
+  Surface broken = genus_surface(1, 3);
+  broken.positions[0][2] = -1.0;  // a top vertex pushed through the bottom
+  CHECK(edge_face_crossings(broken) > 0);
+}
