@@ -160,6 +160,20 @@ std::vector<Rational> exact_cotan_weights(const Complex& complex,
   return w;
 }
 
+std::vector<Rational> exact_cotan_weights(const Surface& surface, bool exact_input) {
+  std::vector<Rational> sq = exact_squared_lengths(surface, exact_input);
+  try {
+    return exact_cotan_weights(surface.complex, sq);
+  } catch (const Error& e) {
+    const std::string prefix = "face ";
+    if (e.element().rfind(prefix, 0) != 0 ||
+        surface.input_face.size() != static_cast<std::size_t>(surface.complex.num_faces()))
+      throw;
+    int f = std::stoi(e.element().substr(prefix.size()));
+    throw Error(e.code(), e.what(), prefix + std::to_string(surface.input_face[f]));
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Exact LDL^T
 
@@ -264,6 +278,14 @@ long ExactLaplacianSolver::max_entry_bits() const {
 
 // ---------------------------------------------------------------------------------------------
 // Dense exact linear algebra
+
+Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> to_mpfr(const RationalMatrix& m) {
+  Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> out(m.rows, m.cols);
+  for (int i = 0; i < m.rows; ++i)
+    for (int j = 0; j < m.cols; ++j)
+      mpfr_set_q(out(i, j).backend().data(), m(i, j).backend().data(), MPFR_RNDN);
+  return out;
+}
 
 RationalMatrix solve_exact(const RationalMatrix& A, const RationalMatrix& B) {
   if (A.rows != A.cols || B.rows != A.rows) throw Error(ErrorCode::usage, "solve_exact: shapes");

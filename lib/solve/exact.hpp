@@ -9,6 +9,7 @@
 // Conventions follow lib/core/complex.hpp: a 1-cochain is a value per edge along the edge's
 // orientation, sign(h) on half-edges; (δf)(e) = f(head e) - f(tail e).
 #pragma once
+#include <Eigen/Dense>
 #include <array>
 #include <optional>
 #include <string>
@@ -43,6 +44,10 @@ std::vector<Rational> exact_squared_lengths(const Surface& surface, bool exact_i
 /// naming the first face (in face order, complex numbering) whose 16A² is not a rational square.
 std::vector<Rational> exact_cotan_weights(const Complex& complex,
                                           const std::vector<Rational>& sq_lengths);
+
+/// exact_cotan_weights of a Surface's complex from exact_squared_lengths(surface, exact_input);
+/// errors name the face in the input file's numbering (Surface::input_face) when it is present.
+std::vector<Rational> exact_cotan_weights(const Surface& surface, bool exact_input);
 
 /// Exact sparse LDL^T of the pinned Laplacian L = Σ_e w_e (δ_u - δ_v)(δ_u - δ_v)^T (loops
 /// skipped) without row/column `pinned`, in an AMD fill-reducing order (Eigen's AMDOrdering on the
@@ -82,6 +87,10 @@ struct RationalMatrix {
     return rows == o.rows && cols == o.cols && entries == o.entries;
   }
 };
+
+/// The matrix in Mpfr at the current MPFR precision, each entry correctly rounded (mpfr_set_q);
+/// how callers evaluate the period matrix of any genus from the exact H and S.
+Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> to_mpfr(const RationalMatrix& m);
 
 /// A^{-1} B exactly by Gauss–Jordan. Throws Error(numerical_failure) when A is singular.
 RationalMatrix solve_exact(const RationalMatrix& A, const RationalMatrix& B);

@@ -89,6 +89,12 @@ void check_flat_torus(int n, int m, const Rational& tx, const Rational& ty) {
   // S = W^{-1} H; W S = H recomputed by multiplication.
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) CHECK(p.W(i, 0) * p.S(0, j) + p.W(i, 1) * p.S(1, j) == p.H(i, j));
+  // Rounded to MPFR (for the general-genus evaluation) each entry is correctly rounded: it equals
+  // the correctly rounded quotient of its (exactly representable) numerator and denominator.
+  auto Hm = to_mpfr(p.H);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      CHECK(Hm(i, j) == Mpfr(Mpfr(numerator(p.H(i, j)).str()) / Mpfr(denominator(p.H(i, j)).str())));
   ExactGenusOneTau tau = exact_genus_one_tau(p.H);
   CHECK(tau.re == tx);
   CHECK(tau.im_squared == ty * ty);
@@ -151,6 +157,19 @@ TEST_CASE("exact: a face whose 16A² is not a rational square is named") {
   } catch (const Error& e) {
     CHECK(e.code() == ErrorCode::not_rational);
     CHECK(e.element() == "face 3");
+  }
+  // Through a Surface, the face is named in the input file's numbering.
+  Surface surf;
+  surf.complex = c;
+  surf.edge_sq_length_text.resize(c.num_edges());
+  for (int e = 0; e < c.num_edges(); ++e) surf.edge_sq_length_text[e] = sq[e].str();
+  surf.input_face = {10, 11, 12, 13};
+  try {
+    exact_cotan_weights(surf, false);
+    FAIL("expected not_rational");
+  } catch (const Error& e) {
+    CHECK(e.code() == ErrorCode::not_rational);
+    CHECK(e.element() == "face 13");
   }
   // Violated triangle inequality: degenerate_face.
   for (auto& s : sq) s = 1;

@@ -349,6 +349,18 @@ TEST_CASE("CgSolver: double-factor and Jacobi preconditioning agree with the dir
   }
 }
 
+TEST_CASE("CompactMpfrArray: values round-trip, and the pool is smaller than Boost's numbers") {
+  MpfrPrecision prec(256);
+  CompactMpfrArray a(1000, mpfr_precision_bits());
+  for (int i = 0; i < 1000; ++i) a.set(i, Mpfr(1) / Mpfr(i + 1) - Mpfr(i));
+  for (int i = 0; i < 1000; ++i) CHECK(a.get(i) == Mpfr(Mpfr(1) / Mpfr(i + 1) - Mpfr(i)));
+  CompactMpfrArray b = std::move(a);  // headers keep pointing into the moved pool
+  CHECK(b.get(6) == Mpfr(Mpfr(1) / Mpfr(7) - Mpfr(6)));
+  // 257 bits -> 5 limbs of 8 bytes, plus a 32-byte header.
+  CHECK(b.bytes() == 1000 * (sizeof(__mpfr_struct) + mpfr_custom_get_size(mpfr_precision_bits())));
+  MESSAGE("CompactMpfrArray at " << mpfr_precision_bits() << " bits: " << b.bytes() / 1000 << " bytes per number");
+}
+
 TEST_CASE("CgSolver: the iteration cap is reported as numerical_failure") {
   auto L = bumpy_torus<double>(20, 20);
   SolverOptions o;
