@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <complex>
 #include <map>
 #include <numbers>
 
@@ -105,4 +106,70 @@ TEST_CASE("canonical_rational_text parses integers, fractions and decimals exact
   CHECK(canonical_rational_text("+7") == "7");
   CHECK(canonical_rational_text("2.5E2") == "250");
   CHECK(canonical_rational_text("-3/-6") == "1/2");
+}
+
+namespace {
+using Cx = std::complex<double>;
+
+/// Develops faces into the plane from the intrinsic lengths only: face `start` is laid out
+/// counter-clockwise with its half-edge 0 along +x; then each step crosses the given local
+/// half-edge index of the current face into its twin's face. Returns the developed positions of
+/// the corners of the final face.
+std::array<Cx, 3> develop(const Surface& s, int start, const std::vector<int>& crossings) {
+  const Complex& c = s.complex;
+  auto len2 = [&](int h) { return s.edge_sq_lengths[c.he_edge[h]]; };
+  // Third corner Z left of X -> Y, given |XY|^2, |XZ|^2, |YZ|^2.
+  auto apex = [](Cx X, Cx Y, double xz2, double yz2) {
+    double xy = std::abs(Y - X), d = (xy * xy + xz2 - yz2) / (2 * xy), e = std::sqrt(std::max(0.0, xz2 - d * d));
+    Cx u = (Y - X) / xy;
+    return X + u * Cx(d, e);
+  };
+  int f = start;
+  std::array<Cx, 3> corner;
+  corner[0] = 0;
+  corner[1] = std::sqrt(len2(3 * f));
+  corner[2] = apex(corner[0], corner[1], len2(3 * f + 2), len2(3 * f + 1));
+  for (int k : crossings) {
+    int h = 3 * f + k, t = c.he_twin[h];
+    Cx X = corner[(k + 1) % 3], Y = corner[k];  // t runs from head(h) to tail(h)
+    f = t / 3;
+    int j = t % 3;
+    std::array<Cx, 3> next;
+    next[j] = X;
+    next[(j + 1) % 3] = Y;
+    next[(j + 2) % 3] = apex(X, Y, len2(3 * f + (j + 2) % 3), len2(3 * f + (j + 1) % 3));
+    corner = next;
+  }
+  return corner;
+}
+}  // namespace
+
+TEST_CASE("flat torus: developing along a and b gives the translations 1 and tau + shear") {
+  // Uniform diagonals: cell (i, j) has faces A = 2(jn + i) = (p00, p10, p11) and B = A + 1 =
+  // (p00, p11, p01). a (row j = 0): A -1-> B of the next cell -0-> its A ...; b (column i = 0):
+  // A -2-> B -1-> A of the cell above ... Developing A(0,0) once around a cycle returns it moved by
+  // the holonomy, a translation (the metric is flat); a and b are the cycles of the header.
+  for (int shear : {0, 1, -2})
+    for (double jitter : {0.0, 0.1}) {
+      const int n = 5, m = 3;
+      const double tau_re = 0.3, tau_im = 0.8;
+      FlatTorusOptions o;
+      o.jitter = jitter;
+      o.shear = shear;
+      Surface s = flat_torus(tau_re, tau_im, n, m, o);
+      std::vector<int> along_a, along_b;
+      for (int i = 0; i < n; ++i) along_a.insert(along_a.end(), {1, 0});
+      for (int j = 0; j < m; ++j) along_b.insert(along_b.end(), {2, 1});
+      auto start = develop(s, 0, {});
+      auto after_a = develop(s, 0, along_a), after_b = develop(s, 0, along_b);
+      Cx ta = after_a[0] - start[0], tb = after_b[0] - start[0];
+      for (int k = 1; k < 3; ++k) {
+        CHECK(std::abs(after_a[k] - start[k] - ta) < 1e-12);  // a translation
+        CHECK(std::abs(after_b[k] - start[k] - tb) < 1e-12);
+      }
+      CHECK(std::abs(ta) == doctest::Approx(1.0).epsilon(1e-12));
+      Cx modulus = tb / ta;
+      CHECK(modulus.real() == doctest::Approx(tau_re + shear).epsilon(1e-12));
+      CHECK(modulus.imag() == doctest::Approx(tau_im).epsilon(1e-12));
+    }
 }
