@@ -26,8 +26,16 @@ struct FlatTorus {
   std::vector<std::array<int, 2>> step;           // [E] (di, dj) along the edge's orientation
 };
 
-FlatTorus flat_torus(int n, int m, const Rational& tx, const Rational& ty) {
-  FlatTorus t;
+/// As above, with vertex (i, j) at lattice coordinates (X_i, Y_j) instead of (i/n, j/m):
+/// X, Y increasing in [0, 1). Expected harmonic forms: h_a(e) = Δs, h_b(e) = Δt along e.
+struct FlatTorusGeneral : FlatTorus {
+  std::vector<std::array<Rational, 2>> delta;  // [E] (Δs, Δt) along the edge's orientation
+};
+
+FlatTorusGeneral flat_torus_on(const std::vector<Rational>& X, const std::vector<Rational>& Y,
+                               const Rational& tx, const Rational& ty) {
+  const int n = static_cast<int>(X.size()), m = static_cast<int>(Y.size());
+  FlatTorusGeneral t;
   auto id = [&](int i, int j) { return ((i + n) % n) * m + (j + m) % m; };
   std::vector<std::array<int, 3>> faces;
   for (int i = 0; i < n; ++i)
@@ -44,14 +52,24 @@ FlatTorus flat_torus(int n, int m, const Rational& tx, const Rational& ty) {
     auto wrap = [](int d, int k) { d = (d + k) % k; return d == k - 1 ? -1 : d; };
     int di = wrap(ib - ia, n), dj = wrap(jb - ja, m);
     t.step.push_back({di, dj});
-    Rational x = q(di, n) + Rational(dj) * tx / m, y = Rational(dj) * ty / m;
+    // Lattice displacement, +-1 across a seam.
+    Rational ds = X[ib] - X[ia], dt = Y[jb] - Y[ja];
+    if (di == 1 && ib == 0) ds += 1, t.cochains[0][e] = 1;
+    if (di == -1 && ia == 0) ds -= 1, t.cochains[0][e] = -1;
+    if (dj == 1 && jb == 0) dt += 1, t.cochains[1][e] = 1;
+    if (dj == -1 && ja == 0) dt -= 1, t.cochains[1][e] = -1;
+    t.delta.push_back({ds, dt});
+    Rational x = ds + dt * tx, y = dt * ty;
     t.sq_lengths.push_back(x * x + y * y);
-    if (di == 1 && ib == 0) t.cochains[0][e] = 1;
-    if (di == -1 && ia == 0) t.cochains[0][e] = -1;
-    if (dj == 1 && jb == 0) t.cochains[1][e] = 1;
-    if (dj == -1 && ja == 0) t.cochains[1][e] = -1;
   }
   return t;
+}
+
+FlatTorus flat_torus(int n, int m, const Rational& tx, const Rational& ty) {
+  std::vector<Rational> X(n), Y(m);
+  for (int i = 0; i < n; ++i) X[i] = q(i, n);
+  for (int j = 0; j < m; ++j) Y[j] = q(j, m);
+  return flat_torus_on(X, Y, tx, ty);
 }
 
 void check_flat_torus(int n, int m, const Rational& tx, const Rational& ty) {
@@ -294,4 +312,42 @@ TEST_CASE("exact: a cochain that is not closed is rejected, naming the face") {
     CHECK(e.code() == ErrorCode::bad_cycles);
     CHECK(e.element().rfind("face ", 0) == 0);
   }
+}
+
+TEST_CASE("exact: an irregular flat torus; cochains changed by coboundaries give the same forms") {
+  // Uneven rational columns and rows, τ = 1/4 + (2/3) i: the harmonic forms are the constant forms
+  // ds, dt, which on this mesh are not multiples of the index steps.
+  std::vector<Rational> X = {q(0), q(1, 7), q(1, 3), q(1, 2), q(4, 5)};
+  std::vector<Rational> Y = {q(0), q(2, 9), q(1, 2), q(5, 6)};
+  const Rational tx = q(1, 4), ty = q(2, 3);
+  FlatTorusGeneral t = flat_torus_on(X, Y, tx, ty);
+  // Add δg for an integer 0-cochain g to both cochains: same classes, same harmonic forms.
+  std::mt19937 rng(4);
+  std::vector<long long> g(t.complex.num_vertices);
+  for (auto& x : g) x = static_cast<long long>(rng() % 7) - 3;
+  auto shifted = t.cochains;
+  for (int k = 0; k < 2; ++k)
+    for (int e = 0; e < t.complex.num_edges(); ++e)
+      shifted[k][e] += g[t.complex.edge_head(e)] - g[t.complex.edge_tail(e)];
+  ExactPeriodData p = exact_periods(t.complex, t.sq_lengths, t.cochains);
+  ExactPeriodData p2 = exact_periods(t.complex, t.sq_lengths, shifted);
+  for (int e = 0; e < t.complex.num_edges(); ++e) {
+    CHECK(p.harmonic[0][e] == t.delta[e][0]);
+    CHECK(p.harmonic[1][e] == t.delta[e][1]);
+    CHECK(p2.harmonic[0][e] == p.harmonic[0][e]);
+    CHECK(p2.harmonic[1][e] == p.harmonic[1][e]);
+  }
+  RationalMatrix J(2, 2);
+  J(0, 1) = 1;
+  J(1, 0) = -1;
+  CHECK(p.W == J);
+  CHECK(p2.W == J);
+  CHECK(p2.H == p.H);
+  CHECK(p.H(0, 0) == (tx * tx + ty * ty) / ty);
+  CHECK(p.H(0, 1) == -tx / ty);
+  CHECK(p.H(1, 1) == 1 / ty);
+  ExactGenusOneTau tau = exact_genus_one_tau(p.H);
+  CHECK(tau.re == tx);
+  CHECK(tau.im_squared == ty * ty);
+  MESSAGE("irregular 5x4 torus: " << tau.text() << ", max factor entry " << p.max_entry_bits << " bits");
 }
