@@ -1,0 +1,74 @@
+#include "period/symmetric_eigen.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "solve/scalar.hpp"
+
+namespace pm {
+
+template <class T>
+SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& A0) {
+  using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+  const Eigen::Index n = A0.rows();
+  Mat A = (A0 + A0.transpose()) / T(2);
+  Mat V = Mat::Identity(n, n);
+  const T u = unit_roundoff<T>();
+  for (int sweep = 0;; ++sweep) {
+    T off = 0, scale = 0;
+    for (Eigen::Index p = 0; p < n; ++p) {
+      if (abs_s(T(A(p, p))) > scale) scale = abs_s(T(A(p, p)));
+      for (Eigen::Index q = p + 1; q < n; ++q)
+        if (abs_s(T(A(p, q))) > off) off = abs_s(T(A(p, q)));
+    }
+    if (off == 0 || off <= u * scale) break;
+    if (sweep >= 100) throw Error(ErrorCode::numerical_failure, "Jacobi eigensolver did not converge");
+    for (Eigen::Index p = 0; p < n; ++p)
+      for (Eigen::Index q = p + 1; q < n; ++q) {
+        const T apq = A(p, q);
+        if (apq == 0) continue;
+        // Rotation annihilating A(p,q): t = tan φ, the smaller root of t² + 2θt − 1 = 0.
+        const T theta = (A(q, q) - A(p, p)) / (2 * apq);
+        T t = T(1) / (abs_s(theta) + sqrt_s(theta * theta + 1));
+        if (theta < 0) t = -t;
+        const T c = T(1) / sqrt_s(t * t + 1), s = t * c;
+        for (Eigen::Index k = 0; k < n; ++k) {  // columns p, q
+          const T akp = A(k, p), akq = A(k, q);
+          A(k, p) = c * akp - s * akq;
+          A(k, q) = s * akp + c * akq;
+        }
+        for (Eigen::Index k = 0; k < n; ++k) {  // rows p, q
+          const T apk = A(p, k), aqk = A(q, k);
+          A(p, k) = c * apk - s * aqk;
+          A(q, k) = s * apk + c * aqk;
+        }
+        A(p, q) = 0;
+        A(q, p) = 0;
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const T vkp = V(k, p), vkq = V(k, q);
+          V(k, p) = c * vkp - s * vkq;
+          V(k, q) = s * vkp + c * vkq;
+        }
+      }
+  }
+  std::vector<Eigen::Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Eigen::Index i, Eigen::Index j) { return A(i, i) < A(j, j); });
+  SymmetricEigen<T> r;
+  r.values.resize(n);
+  r.vectors.resize(n, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    r.values(k) = A(order[k], order[k]);
+    r.vectors.col(k) = V.col(order[k]);
+  }
+  return r;
+}
+
+#define PM_X(T) \
+  template SymmetricEigen<T> symmetric_eigen<T>(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&);
+PM_INSTANTIATE_FLOAT_SCALARS(PM_X)
+#undef PM_X
+
+}  // namespace pm

@@ -1,0 +1,22 @@
+// periodmatrix: eigen-decomposition of small symmetric matrices (2g×2g) over any scalar T by
+// the cyclic Jacobi method. Eigen's SelfAdjointEigenSolver needs NumTraits::infinity(), which
+// Boost's float128 and MPFR NumTraits lack (it does not compile on them); Jacobi is also the
+// most accurate method for these sizes (relative accuracy for definite matrices).
+#pragma once
+#include <Eigen/Dense>
+
+namespace pm {
+
+template <class T>
+struct SymmetricEigen {
+  Eigen::Matrix<T, Eigen::Dynamic, 1> values;                    ///< ascending
+  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> vectors;      ///< orthonormal columns
+};
+
+/// A = V diag(values) Vᵀ for the symmetric part of A (n×n). Sweeps until every off-diagonal
+/// entry is at most the unit roundoff times the largest diagonal entry; throws Error(numerical_failure)
+/// after 100 sweeps.
+template <class T>
+SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& A);
+
+}  // namespace pm
