@@ -7,6 +7,7 @@
 #include "forms/wedge.hpp"
 #include "period/period_matrix.hpp"
 #include "period/symmetric_eigen.hpp"
+#include "solve/cholmod_solver.hpp"
 #include "torus_fixtures.hpp"
 
 using namespace pm;
@@ -70,6 +71,13 @@ TEST_CASE("flat tori: energy and both gwy readings give τ exactly (jitter, obtu
     CHECK(rd.negative_weights == 0);
     CHECK(std::abs(rd.method("energy").omega.re(0, 0) - c.x) < 1e-13);
     CHECK(std::abs(rd.method("energy").omega.im(0, 0) - c.y) < 1e-13);
+    // The same through the automatic solver's CHOLMOD branch (threshold below the mesh size).
+    PeriodOptions big;
+    big.harmonic.solver.cholmod_threshold = 10;
+    auto rc = compute_period_matrices<double>(t.complex, t.sq_lengths, t.cochains, big);
+    if (cholmod_available()) CHECK(rc.solve.method == "cholmod-supernodal");
+    CHECK(std::abs(rc.method("energy").omega.re(0, 0) - c.x) < 1e-13);
+    CHECK(std::abs(rc.method("energy").omega.im(0, 0) - c.y) < 1e-13);
   }
 }
 
