@@ -333,13 +333,21 @@ void write_value(std::string& out, const JsonValue& v, int indent, int level) {
         out += "[]";
         return;
       }
+      // Pretty mode keeps an array of scalars on one line ("[1, 2, 3]"), so matrices read
+      // as one row per line.
+      bool flat = indent >= 0;
+      for (const auto& item : a) flat = flat && !item.is_array() && !item.is_object();
       out += '[';
       for (std::size_t i = 0; i < a.size(); ++i) {
-        if (i) out += ',';
+        if (i) out += flat ? ", " : ",";
+        if (flat) {
+          write_value(out, a[i], indent, level + 1);
+          continue;
+        }
         newline(level + 1);
         write_value(out, a[i], indent, level + 1);
       }
-      newline(level);
+      if (!flat) newline(level);
       out += ']';
       return;
     }

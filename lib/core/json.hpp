@@ -84,7 +84,9 @@ JsonValue read_json_file(const std::string& path, const JsonLimits& limits = {})
 /// Serialises deterministically (members in stored order, strings escaped minimally: ", \\,
 /// control characters as \n \t ... or \u00XX; other UTF-8 passed through).
 /// indent < 0: compact, no whitespace. indent >= 0: pretty, `indent` spaces per level, one
-/// element per line, empty containers as [] / {}; a trailing newline is not added.
+/// member / element per line, except that an array holding only scalars is written on one line
+/// as [a, b, c] (matrices print one row per line); empty containers as [] / {}; no trailing
+/// newline.
 std::string write_json(const JsonValue& value, int indent = 2);
 
 }  // namespace pm

@@ -39,7 +39,8 @@ TEST_CASE("round trip: parse, write, parse gives the same value; numbers keep th
     CHECK(write_json(parse_json(out), indent) == out);  // deterministic
   }
   CHECK(write_json(parse_json("[1,{\"k\":[]}]"), -1) == "[1,{\"k\":[]}]");
-  CHECK(write_json(parse_json("{\"k\": [1, 2]}"), 2) == "{\n  \"k\": [\n    1,\n    2\n  ]\n}");
+  CHECK(write_json(parse_json("{\"k\": [1, 2]}"), 2) == "{\n  \"k\": [1, 2]\n}");
+  CHECK(write_json(parse_json("[[1,2],[3,4]]"), 2) == "[\n  [1, 2],\n  [3, 4]\n]");
   CHECK(write_json(JsonValue::make_string(std::string("\x01", 1)), -1) == "\"\\u0001\"");
 }
 
