@@ -48,28 +48,29 @@ Complex build_complex(int num_vertices, const std::vector<std::array<int, 3>>& f
         throw Error(ErrorCode::index_out_of_range, "vertex index out of range", "face " + std::to_string(f));
       c.he_vertex[3 * f + i] = v;
     }
-  // Sort half-edges by (min, max, h) so the two sides of an edge are adjacent.
-  std::vector<int> order(3 * F);
-  std::iota(order.begin(), order.end(), 0);
-  auto key = [&](int h) {
-    int a = c.tail(h), b = c.head(h);
-    return std::pair<int, int>(std::min(a, b), std::max(a, b));
+  // Sort half-edges by the packed key (min vertex, max vertex) and then by index, so the two
+  // sides of an edge are adjacent. Packed 64-bit keys keep the sort cheap at 1M faces.
+  std::vector<std::pair<std::uint64_t, int>> order(3 * F);
+  for (int h = 0; h < 3 * F; ++h) {
+    std::uint64_t a = static_cast<std::uint32_t>(c.tail(h)), b = static_cast<std::uint32_t>(c.head(h));
+    order[h] = {std::min(a, b) << 32 | std::max(a, b), h};
+  }
+  std::sort(order.begin(), order.end());
+  auto pair_of = [](std::uint64_t k) {
+    return std::pair<int, int>(static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffu));
   };
-  std::sort(order.begin(), order.end(), [&](int x, int y) {
-    auto kx = key(x), ky = key(y);
-    return kx != ky ? kx < ky : x < y;
-  });
   std::vector<std::pair<int, int>> edges;  // (first half-edge, second or -1)
+  edges.reserve(3 * F / 2 + 1);
   for (size_t i = 0; i < order.size();) {
     size_t j = i;
-    while (j < order.size() && key(order[j]) == key(order[i])) ++j;
-    int a = order[i];
+    while (j < order.size() && order[j].first == order[i].first) ++j;
+    int a = order[i].second;
     if (j - i > 2) {
-      auto k = key(a);
+      auto k = pair_of(order[i].first);
       throw Error(ErrorCode::non_manifold_edge, "edge shared by more than two faces",
                   "edge (" + std::to_string(k.first) + ", " + std::to_string(k.second) + ")");
     }
-    int b = (j - i == 2) ? order[i + 1] : -1;
+    int b = (j - i == 2) ? order[i + 1].second : -1;
     if (b >= 0 && c.tail(a) == c.tail(b) && c.tail(a) != c.head(a)) {
       if (allow_nonorientable) {
         c.orientable = false;
@@ -77,7 +78,7 @@ Complex build_complex(int num_vertices, const std::vector<std::array<int, 3>>& f
         i = j;
         continue;
       }
-      auto k = key(a);
+      auto k = pair_of(order[i].first);
       throw Error(ErrorCode::internal, "build_complex needs consistently oriented faces",
                   "edge (" + std::to_string(k.first) + ", " + std::to_string(k.second) + ")");
     }
@@ -132,6 +133,7 @@ Surface restrict_to_faces(const Surface& s, const std::vector<int>& faces) {
   Surface r;
   Complex& d = r.complex;
   d.num_vertices = nv;
+  d.orientable = c.orientable;
   d.he_vertex.resize(3 * nf);
   d.he_twin.assign(3 * nf, -1);
   d.he_edge.resize(3 * nf);

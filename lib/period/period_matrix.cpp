@@ -92,14 +92,6 @@ Mat<T> to_scalar(const IntMatrix& M) {
   return R;
 }
 
-IntMatrix int_J(int g) {
-  IntMatrix J = IntMatrix::Zero(2 * g, 2 * g);
-  for (int i = 0; i < g; ++i) {
-    J(i, g + i) = 1;
-    J(g + i, i) = -1;
-  }
-  return J;
-}
 
 template <class T>
 PeriodMatrix<T> method_by_name(const std::string& name, const Mat<T>& H, const Mat<T>& W) {
@@ -181,18 +173,6 @@ PmMatrix<T> gram_of_period_matrix(const PeriodMatrix<T>& omega) {
   Q.bottomLeftCorner(g, g) = -Yinv * X;
   Q.bottomRightCorner(g, g) = Yinv;
   return Q;
-}
-
-bool is_symplectic(const IntMatrix& M) {
-  if (M.rows() != M.cols() || M.rows() % 2) return false;
-  IntMatrix J = int_J(static_cast<int>(M.rows() / 2));
-  return M * J * M.transpose() == J;
-}
-
-IntMatrix symplectic_inverse(const IntMatrix& M) {
-  if (!is_symplectic(M)) throw Error(ErrorCode::usage, "matrix is not symplectic");
-  IntMatrix J = int_J(static_cast<int>(M.rows() / 2));
-  return -(J * M.transpose() * J);
 }
 
 template <class T>
@@ -368,7 +348,7 @@ PeriodResult<T> compute_period_matrices(const Complex& complex, const std::vecto
                       (x[0] * y[1] - x[1] * y[0]);
         }
     }
-    if (W6 != 6 * int_J(g))
+    if (W6 != 6 * symplectic_form(g))
       throw Error(ErrorCode::bad_cycles,
                   "the dual cochains are not Kronecker dual to a symplectic basis (a; b): their "
                   "wedge matrix is not J = [[0, I], [-I, 0]]");

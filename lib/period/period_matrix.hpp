@@ -15,12 +15,12 @@
 
 #include "core/complex.hpp"
 #include "forms/harmonic.hpp"
+#include "reduce/symplectic.hpp"  // IntMatrix, is_symplectic, symplectic_inverse, symplectic_form
 
 namespace pm {
 
 template <class T>
 using PmMatrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
-using IntMatrix = Eigen::Matrix<long long, Eigen::Dynamic, Eigen::Dynamic>;
 
 /// Ω = re + i·im, both g×g.
 template <class T>
@@ -63,9 +63,6 @@ template <class T>
 PeriodMatrix<T> symplectic_action(const IntMatrix& M, const PeriodMatrix<T>& omega);
 template <class T>
 PmMatrix<T> transform_gram(const IntMatrix& M, const PmMatrix<T>& H);
-/// M⁻¹ = −J Mᵀ J for symplectic M; throws Error(usage) if M is not symplectic.
-IntMatrix symplectic_inverse(const IntMatrix& M);
-bool is_symplectic(const IntMatrix& M);
 /// The fixed covariance test set (proofs/period-matrix.md §5): for each i the transvections
 /// a_i → a_i + b_i and b_i → b_i + a_i, the rotation (a_i, b_i) → (b_i, −a_i); for i < j the
 /// mixing a_i → a_i + a_j, b_j → b_j − b_i.

@@ -24,9 +24,9 @@ std::int64_t mul_checked(std::int64_t a, std::int64_t b) {
 }
 
 /// Product Aᵀ B C with overflow checks (square matrices of one size).
-IntMatrix congruence(const IntMatrix& P, const IntMatrix& C) {
+IntRowMatrix congruence(const IntRowMatrix& P, const IntRowMatrix& C) {
   const size_t n = C.size();
-  IntMatrix CP(n, std::vector<std::int64_t>(n, 0)), R(n, std::vector<std::int64_t>(n, 0));
+  IntRowMatrix CP(n, std::vector<std::int64_t>(n, 0)), R(n, std::vector<std::int64_t>(n, 0));
   for (size_t i = 0; i < n; ++i)
     for (size_t k = 0; k < n; ++k)
       if (C[i][k] != 0)
@@ -40,9 +40,9 @@ IntMatrix congruence(const IntMatrix& P, const IntMatrix& C) {
 
 /// Current basis (columns of P) and its Gram matrix G = Pᵀ C P, updated together.
 struct Reduction {
-  IntMatrix P, G;
+  IntRowMatrix P, G;
   size_t n;
-  explicit Reduction(const IntMatrix& C) : G(C), n(C.size()) {
+  explicit Reduction(const IntRowMatrix& C) : G(C), n(C.size()) {
     P.assign(n, std::vector<std::int64_t>(n, 0));
     for (size_t i = 0; i < n; ++i) P[i][i] = 1;
   }
@@ -62,7 +62,7 @@ struct Reduction {
 
 /// Kronecker-dual cochains h_k = Σ_j Cinv[k][j] η_j of `cycles` and the verification
 /// <h_k, cycles[j]> = δ_jk. Also returns the intersection matrix of `cycles`.
-void dual_cochains_of(const Complex& c, const std::vector<Walk>& cycles, const IntMatrix& Cinv,
+void dual_cochains_of(const Complex& c, const std::vector<Walk>& cycles, const IntRowMatrix& Cinv,
                       SymplecticBasis& out) {
   const size_t n = cycles.size();
   const int E = c.num_edges();
@@ -86,8 +86,8 @@ void dual_cochains_of(const Complex& c, const std::vector<Walk>& cycles, const I
 
 }  // namespace
 
-IntMatrix symplectic_j(int g) {
-  IntMatrix J(2 * g, std::vector<std::int64_t>(2 * g, 0));
+IntRowMatrix symplectic_j(int g) {
+  IntRowMatrix J(2 * g, std::vector<std::int64_t>(2 * g, 0));
   for (int i = 0; i < g; ++i) {
     J[i][g + i] = 1;
     J[g + i][i] = -1;
@@ -95,7 +95,7 @@ IntMatrix symplectic_j(int g) {
   return J;
 }
 
-BigInt exact_determinant(const IntMatrix& m) {
+BigInt exact_determinant(const IntRowMatrix& m) {
   const size_t n = m.size();
   if (n == 0) return 1;
   std::vector<std::vector<BigInt>> a(n, std::vector<BigInt>(n));
@@ -119,7 +119,7 @@ BigInt exact_determinant(const IntMatrix& m) {
   return sign * a[n - 1][n - 1];
 }
 
-IntMatrix symplectic_change_of_basis(const IntMatrix& C) {
+IntRowMatrix symplectic_change_of_basis(const IntRowMatrix& C) {
   const size_t n = C.size();
   for (size_t i = 0; i < n; ++i) {
     if (C[i].size() != n) throw Error(ErrorCode::usage, "intersection matrix not square");
@@ -196,7 +196,7 @@ IntMatrix symplectic_change_of_basis(const IntMatrix& C) {
     remaining = rest;
   }
   const size_t g = n / 2;
-  IntMatrix P(n, std::vector<std::int64_t>(n, 0));
+  IntRowMatrix P(n, std::vector<std::int64_t>(n, 0));
   for (size_t i = 0; i < g; ++i)
     for (size_t k = 0; k < n; ++k) {
       P[k][i] = r.P[k][as[i]];
@@ -227,8 +227,8 @@ SymplecticBasis compute_symplectic_basis(const Complex& c, const std::vector<dou
   const int n = 2 * sys.genus;
   out.canonical = true;
   if (n == 0) return out;
-  IntMatrix C = detail::intersection_matrix_unchecked(c, sys.loops);
-  IntMatrix P;
+  IntRowMatrix C = detail::intersection_matrix_unchecked(c, sys.loops);
+  IntRowMatrix P;
   try {
     P = symplectic_change_of_basis(C);
   } catch (const Error& e) {
@@ -242,9 +242,9 @@ SymplecticBasis compute_symplectic_basis(const Complex& c, const std::vector<dou
     out.cycles.push_back(std::move(w));
   }
   out.intersection = detail::intersection_matrix_unchecked(c, out.cycles);
-  IntMatrix J = symplectic_j(sys.genus);
+  IntRowMatrix J = symplectic_j(sys.genus);
   if (out.intersection != J) throw Error(ErrorCode::internal, "output cycles: intersection matrix != J");
-  IntMatrix Jinv(n, std::vector<std::int64_t>(n, 0));  // J⁻¹ = -J
+  IntRowMatrix Jinv(n, std::vector<std::int64_t>(n, 0));  // J⁻¹ = -J
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) Jinv[i][j] = -J[i][j];
   dual_cochains_of(c, out.cycles, Jinv, out);
@@ -268,7 +268,7 @@ SymplecticBasis symplectic_basis_from_walks(const Complex& c, const std::vector<
   out.intersection = detail::intersection_matrix_unchecked(c, user_cycles);
   out.canonical = out.intersection == symplectic_j(g);
   if (g == 0) return out;
-  IntMatrix P;
+  IntRowMatrix P;
   try {
     P = symplectic_change_of_basis(out.intersection);
   } catch (const Error& e) {
@@ -277,7 +277,7 @@ SymplecticBasis symplectic_basis_from_walks(const Complex& c, const std::vector<
   }
   // Pᵀ C P = J  =>  C⁻¹ = P J⁻¹ Pᵀ = -P J Pᵀ (integer).
   const int n = 2 * g;
-  IntMatrix Jm = symplectic_j(g), PJ(n, std::vector<std::int64_t>(n, 0)), Cinv(n, std::vector<std::int64_t>(n, 0));
+  IntRowMatrix Jm = symplectic_j(g), PJ(n, std::vector<std::int64_t>(n, 0)), Cinv(n, std::vector<std::int64_t>(n, 0));
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < n; ++k)
       if (P[i][k] != 0)

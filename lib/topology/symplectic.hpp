@@ -27,21 +27,21 @@ struct SymplecticBasis {
   bool canonical = false;                           ///< intersection == J
 };
 
-/// An integer [2g×2g] matrix (row-major vector of rows).
-using IntMatrix = std::vector<std::vector<std::int64_t>>;
+/// An integer [2g×2g] matrix as a vector of rows (exact topology; not the Eigen IntMatrix of period/).
+using IntRowMatrix = std::vector<std::vector<std::int64_t>>;
 
 /// The standard symplectic matrix J = [[0, I_g], [-I_g, 0]] ([2g×2g]).
-IntMatrix symplectic_j(int genus);
+IntRowMatrix symplectic_j(int genus);
 
 /// Exact determinant of an integer square matrix (Bareiss, GMP).
-BigInt exact_determinant(const IntMatrix& m);
+BigInt exact_determinant(const IntRowMatrix& m);
 
 /// For an alternating unimodular integer matrix C ([2g×2g]), an integer P with Pᵀ C P = J, by
 /// symplectic Gram-Schmidt over Z (proofs/symplectic.md, Theorem 2). Columns of P: the new
 /// basis a_1..a_g, b_1..b_g in terms of the old one. Pivot: the vector with the fewest nonzero
 /// pairings (ties: lowest index), partner an existing one with pairing ±1 when there is one. Throws Error(usage) when C is not alternating or not
 /// unimodular, Error(internal) on int64 overflow of an entry of P.
-IntMatrix symplectic_change_of_basis(const IntMatrix& C);
+IntRowMatrix symplectic_change_of_basis(const IntRowMatrix& C);
 
 /// Canonical basis from the greedy system of loops (generators.hpp): C = intersection matrix of
 /// the loops, P from symplectic_change_of_basis, a_i/b_i = loops concatenated at the root with

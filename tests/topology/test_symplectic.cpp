@@ -16,22 +16,22 @@ using namespace pm::test;
 
 namespace {
 
-IntMatrix transpose(const IntMatrix& m) {
-  IntMatrix t(m.size(), std::vector<std::int64_t>(m.size()));
+IntRowMatrix transpose(const IntRowMatrix& m) {
+  IntRowMatrix t(m.size(), std::vector<std::int64_t>(m.size()));
   for (size_t i = 0; i < m.size(); ++i)
     for (size_t j = 0; j < m.size(); ++j) t[i][j] = m[j][i];
   return t;
 }
-IntMatrix multiply(const IntMatrix& a, const IntMatrix& b) {
+IntRowMatrix multiply(const IntRowMatrix& a, const IntRowMatrix& b) {
   size_t n = a.size();
-  IntMatrix r(n, std::vector<std::int64_t>(n, 0));
+  IntRowMatrix r(n, std::vector<std::int64_t>(n, 0));
   for (size_t i = 0; i < n; ++i)
     for (size_t k = 0; k < n; ++k)
       for (size_t j = 0; j < n; ++j) r[i][j] += a[i][k] * b[k][j];
   return r;
 }
-IntMatrix identity(size_t n) {
-  IntMatrix r(n, std::vector<std::int64_t>(n, 0));
+IntRowMatrix identity(size_t n) {
+  IntRowMatrix r(n, std::vector<std::int64_t>(n, 0));
   for (size_t i = 0; i < n; ++i) r[i][i] = 1;
   return r;
 }
@@ -65,7 +65,7 @@ void check_canonical_basis(const Complex& c, const SymplecticBasis& B, int genus
   CHECK(B.genus == genus);
   REQUIRE((int)B.cycles.size() == 2 * genus);
   REQUIRE((int)B.dual_cochains.size() == 2 * genus);
-  const IntMatrix J = symplectic_j(genus);
+  const IntRowMatrix J = symplectic_j(genus);
   CHECK(B.canonical);
   CHECK(B.intersection == J);
   for (const Walk& w : B.cycles) CHECK(is_closed_walk(c, w));
@@ -84,7 +84,7 @@ TEST_CASE("symplectic reduction over Z: Pᵀ C P = J for C = Qᵀ J Q, Q unimodu
   for (int g : {1, 2, 3}) {
     const int n = 2 * g;
     // Q = product of elementary unimodular matrices (fixed, deterministic).
-    IntMatrix Q = identity(n);
+    IntRowMatrix Q = identity(n);
     for (int t = 0; t < 3 * n; ++t) {
       int a = (5 * t + 1) % n, b = (3 * t + 2) % n;
       if (a == b) continue;
@@ -92,22 +92,22 @@ TEST_CASE("symplectic reduction over Z: Pᵀ C P = J for C = Qᵀ J Q, Q unimodu
       for (int k = 0; k < n; ++k) Q[k][a] += q * Q[k][b];
     }
     REQUIRE(abs(exact_determinant(Q)) == 1);
-    IntMatrix C = multiply(transpose(Q), multiply(symplectic_j(g), Q));
-    IntMatrix P = symplectic_change_of_basis(C);
+    IntRowMatrix C = multiply(transpose(Q), multiply(symplectic_j(g), Q));
+    IntRowMatrix P = symplectic_change_of_basis(C);
     CHECK(multiply(transpose(P), multiply(C, P)) == symplectic_j(g));
     CHECK(abs(exact_determinant(P)) == 1);
   }
   // Not unimodular (det 4) or singular: rejected.
-  IntMatrix C2{{0, 2}, {-2, 0}};
+  IntRowMatrix C2{{0, 2}, {-2, 0}};
   CHECK_THROWS_AS(symplectic_change_of_basis(C2), Error);
-  IntMatrix C0{{0, 0}, {0, 0}};
+  IntRowMatrix C0{{0, 0}, {0, 0}};
   CHECK_THROWS_AS(symplectic_change_of_basis(C0), Error);
-  IntMatrix notalt{{0, 1}, {1, 0}};
+  IntRowMatrix notalt{{0, 1}, {1, 0}};
   CHECK_THROWS_AS(symplectic_change_of_basis(notalt), Error);
   // A pairing that needs Euclid (no partner with ±1 initially): <x, w1> = 2, <x, w2> = 3.
-  IntMatrix C3{{0, 2, 3, 0}, {-2, 0, 0, 1}, {-3, 0, 0, 1}, {0, -1, -1, 0}};
+  IntRowMatrix C3{{0, 2, 3, 0}, {-2, 0, 0, 1}, {-3, 0, 0, 1}, {0, -1, -1, 0}};
   REQUIRE(abs(exact_determinant(C3)) == 1);
-  IntMatrix P3 = symplectic_change_of_basis(C3);
+  IntRowMatrix P3 = symplectic_change_of_basis(C3);
   CHECK(multiply(transpose(P3), multiply(C3, P3)) == symplectic_j(2));
 }
 
@@ -133,7 +133,7 @@ TEST_CASE("greedy and seed systems: Kronecker duals, unimodular C, wedge matrix 
     // Same lattice: M_ij = <ζ_i, γ'_j> is the change of basis, integer unimodular, and the
     // intersection matrices are congruent: C' = Mᵀ C M.
     const int n = 2 * g;
-    IntMatrix M(n, std::vector<std::int64_t>(n));
+    IntRowMatrix M(n, std::vector<std::int64_t>(n));
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) M[i][j] = evaluate_cochain(c, greedy.duals[i], seed.loops[j]);
     CHECK(abs(exact_determinant(M)) == 1);
@@ -193,7 +193,7 @@ TEST_CASE("user cycles: basis check, non-canonical C reported, duals Kronecker")
   check_canonical_basis(c, B, 1);
   auto R = symplectic_basis_from_walks(c, {b, a});
   CHECK_FALSE(R.canonical);
-  CHECK(R.intersection == IntMatrix{{0, -1}, {1, 0}});
+  CHECK(R.intersection == IntRowMatrix{{0, -1}, {1, 0}});
   check_kronecker_system(c, R.cycles, R.dual_cochains);
   Walk ab = a;
   ab.insert(ab.end(), b.begin(), b.end());
