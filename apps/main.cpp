@@ -1,4 +1,5 @@
 // periodmatrix: command-line interface. See README.md for the commands and the JSON schema.
+#include <complex>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -284,6 +285,33 @@ int cmd_compare(const Args& a) {
   return r.at("equivalent").as_bool() ? 0 : 1;
 }
 
+/// "a,b;c,d;..." -> groups of numbers (for --holes and --branch).
+std::vector<std::vector<double>> number_groups(const std::string& option, const std::string& text, size_t per_group) {
+  std::vector<std::vector<double>> groups;
+  std::stringstream ss(text);
+  std::string group;
+  while (std::getline(ss, group, ';')) {
+    std::vector<double> g;
+    std::stringstream gs(group);
+    std::string tok;
+    while (std::getline(gs, tok, ',')) {
+      try {
+        size_t pos = 0;
+        g.push_back(std::stod(tok, &pos));
+        if (pos != tok.size()) throw std::invalid_argument("");
+      } catch (...) {
+        throw Error(ErrorCode::usage, "not a number", option + " " + tok);
+      }
+    }
+    if (g.size() != per_group)
+      throw Error(ErrorCode::usage, "each group needs " + std::to_string(per_group) + " comma-separated numbers",
+                  option + " " + group);
+    groups.push_back(g);
+    if (groups.size() > 1000) throw Error(ErrorCode::usage, "too many groups", option);
+  }
+  return groups;
+}
+
 void write_surface(const Surface& s, const std::string& path) {
   auto ends = [&](const char* ext) {
     std::string e = ext;
@@ -299,7 +327,7 @@ void write_surface(const Surface& s, const std::string& path) {
 
 int cmd_generate(const Args& a) {
   check_known(a, {"-o", "--tau-re", "--tau-im", "--n", "--m", "--jitter", "--seed", "--shear", "--R", "--r", "--genus",
-                  "--resolution", "--r1", "--r2", "--refine", "--grading", "--diagonals"});
+                  "--resolution", "--r1", "--r2", "--refine", "--grading", "--diagonals", "--holes", "--branch"});
   if (a.positional.size() != 1 || !a.has("-o"))
     throw Error(ErrorCode::usage, "generate KIND -o FILE (KIND: flat-torus, torus, genus, default, annulus, octagon)");
   const std::string kind = a.positional[0];
@@ -322,8 +350,22 @@ int cmd_generate(const Args& a) {
     s = planar_annulus(number_arg(a, "--r1", 1.0), number_arg(a, "--r2", 2.0), int_arg(a, "--n", 16), int_arg(a, "--m", 64));
   } else if (kind == "octagon") {
     s = regular_octagon_surface(int_arg(a, "--refine", 2), number_arg(a, "--grading", 1.0));
+  } else if (kind == "one-vertex-torus") {
+    s = one_vertex_torus(a.get("--tau-re", "0"), a.get("--tau-im", "1"));
+  } else if (kind == "disk-holes") {
+    std::vector<DiskHole> holes;
+    for (const auto& g : number_groups("--holes", a.get("--holes", "-0.4,0,0.2;0.4,0,0.2"), 3))
+      holes.push_back(DiskHole{{g[0], g[1]}, g[2]});
+    s = disk_with_holes(holes, int_arg(a, "--resolution", 24));
+  } else if (kind == "hyperelliptic") {
+    std::vector<std::complex<double>> branch;
+    for (const auto& g : number_groups("--branch", a.get("--branch", ""), 2)) branch.emplace_back(g[0], g[1]);
+    s = hyperelliptic_cover(branch, int_arg(a, "--resolution", 16), number_arg(a, "--grading", 1.0));
   } else {
-    throw Error(ErrorCode::usage, "unknown surface kind (flat-torus, torus, genus, default, annulus, octagon)", kind);
+    throw Error(ErrorCode::usage,
+                "unknown surface kind (flat-torus, one-vertex-torus, torus, genus, default, annulus, disk-holes, "
+                "octagon, hyperelliptic)",
+                kind);
   }
   write_surface(s, a.get("-o"));
   std::cerr << "periodmatrix: wrote " << a.get("-o") << " (" << s.complex.num_vertices << " vertices, "

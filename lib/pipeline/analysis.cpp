@@ -312,14 +312,40 @@ void compute_numeric(const Complex& complex, const std::vector<T>& sq,
   }
 }
 
+/// Re-throws an error naming an internal face ("face k") with the input file's face number.
+[[noreturn]] void rethrow_in_input_numbering(const Error& e, const Surface& input, const DoubledSurface* d) {
+  const std::string& el = e.element();
+  if (el.rfind("face ", 0) == 0) {
+    try {
+      long long k = std::stoll(el.substr(5));
+      if (d && k >= 0 && k < static_cast<long long>(d->face_origin.size())) k = d->face_origin[k];
+      if (k >= 0 && k < static_cast<long long>(input.input_face.size())) {
+        std::string msg = e.what();
+        auto colon = msg.find(": ");
+        msg = colon == std::string::npos ? msg : msg.substr(colon + 2);
+        auto bracket = msg.rfind(" [");
+        if (bracket != std::string::npos) msg.resize(bracket);
+        throw Error(e.code(), msg, "face " + std::to_string(input.input_face[k]));
+      }
+    } catch (const std::invalid_argument&) {
+    } catch (const std::out_of_range&) {
+    }
+  }
+  throw e;
+}
+
 template <class T>
 void numeric_for(const Surface& input, const DoubledSurface* d, const SymplecticBasis& basis,
                  const AnalysisOptions& options, double topology_seconds, PeriodDump* dump,
                  JsonValue& j) {
-  std::vector<T> sq = squared_lengths<T>(input);
-  if (d) sq = pull_back_edge_values(*d, sq);
-  const Complex& complex = d ? d->surface.complex : input.complex;
-  compute_numeric<T>(complex, sq, basis, options, topology_seconds, dump, j);
+  try {
+    std::vector<T> sq = squared_lengths<T>(input);
+    if (d) sq = pull_back_edge_values(*d, sq);
+    const Complex& complex = d ? d->surface.complex : input.complex;
+    compute_numeric<T>(complex, sq, basis, options, topology_seconds, dump, j);
+  } catch (const Error& e) {
+    rethrow_in_input_numbering(e, input, d);
+  }
 }
 
 }  // namespace
