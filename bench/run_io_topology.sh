@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Driver for bench_io_topology (see bench/io_topology.cpp and bench/RESULTS.md).
+#
+#   bench/run_io_topology.sh [build dir] [synthetic|real|all]
+#
+# synthetic: genus_surface(g, res) for g = 2 (res 23 52 74 117 165) and g = 3 (res 19 42 59 94 133),
+#            written once as binary PLY to /tmp/pm_bench_g<g>_r<res>.ply, then measured.
+# real:      every /work/shared/meshes/**/*.{off,obj,ply} (skipped when the directory is absent).
+# Times are "CPU / wall" seconds of this process (single-threaded code: CPU is the undisturbed
+# cost on a shared machine). Every measurement runs RUNS (default 3) times, each in a fresh process; the table shows the
+# minimum of each column over the runs (the machine is shared, the minimum is the least disturbed).
+set -euo pipefail
+BUILD=${1:-/work/main/build-bench}
+WHAT=${2:-all}
+RUNS=${RUNS:-3}
+BIN=$BUILD/bench/bench_io_topology
+MESHES=${PM_SHARED_DIR:-/work/shared}/meshes
+[[ -x $BIN ]] || { echo "missing $BIN (cmake --build $BUILD --target bench_io_topology)" >&2; exit 1; }
+
+# min over runs of every numeric key=value field; non-numeric fields from the first run.
+measure_min() {
+  local file=$1 out="" i
+  for ((i = 0; i < RUNS; i++)); do out+="$("$BIN" measure "$file")"$'\n'; done
+  printf '%s' "$out" | awk '
+    { for (k = 1; k <= NF; k++) { split($k, kv, "="); key = kv[1]; val = substr($k, length(key) + 2)
+        if (!(key in seen)) { seen[key] = 1; order[++n] = key; v[key] = val }
+        else if (val ~ /^[0-9.]+$/ && val + 0 < v[key] + 0) v[key] = val } }
+    END { for (k = 1; k <= n; k++) printf "%s=%s ", order[k], v[order[k]]; printf "\n" }'
+}
+field() { sed -n "s/.*\<$1=\([^ ]*\).*/\1/p" <<<"$2"; }
+
+# "cpu / wall" of one stage, seconds
+cw() { printf '%s / %s' "$(field "$1"_cpu "$2")" "$(field "$1"_s "$2")"; }
+
+if [[ $WHAT == synthetic || $WHAT == all ]]; then
+  echo "| g | res | V | F | PLY MiB | read | load | homology | basis | homology + lengths + basis | peak RSS MiB |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+  for spec in 2:23 2:52 2:74 2:117 2:165 3:19 3:42 3:59 3:94 3:133; do
+    g=${spec%%:*}; r=${spec##*:}
+    f=/tmp/pm_bench_g${g}_r${r}.ply
+    [[ -s $f ]] || "$BIN" generate "$g" "$r" "$f" >/dev/null
+    m=$(measure_min "$f")
+    [[ $(field status "$m") == ok ]] || { echo "unexpected: $m" >&2; exit 1; }
+    topo_cpu=$(echo "$(field homology_cpu "$m") + $(field lengths_cpu "$m") + $(field basis_cpu "$m")" | bc -l)
+    topo_wall=$(echo "$(field homology_s "$m") + $(field lengths_s "$m") + $(field basis_s "$m")" | bc -l)
+    printf '| %s | %s | %s | %s | %.1f | %s | %s | %s | %s | %.3f / %.3f | %s |\n' "$g" "$r" \
+      "$(field V "$m")" "$(field F "$m")" "$(echo "$(stat -c %s "$f") / 1048576" | bc -l)" \
+      "$(cw read "$m")" "$(cw load "$m")" "$(cw homology "$m")" "$(cw basis "$m")" \
+      "$topo_cpu" "$topo_wall" "$(field peak_mib "$m")"
+  done
+fi
+
+if [[ ($WHAT == real || $WHAT == all) ]]; then
+  if [[ ! -d $MESHES ]]; then echo "no $MESHES: real meshes skipped"; exit 0; fi
+  echo
+  echo "| mesh | V | F | components | genus | load | homology | basis | peak RSS MiB |"
+  echo "|---|---|---|---|---|---|---|---|---|"
+  find "$MESHES" -type f \( -iname '*.off' -o -iname '*.obj' -o -iname '*.ply' \) | sort | while read -r f; do
+    m=$(measure_min "$f")
+    name=${f#"$MESHES"/}
+    if [[ $(field status "$m") == rejected ]]; then
+      printf '| %s | – | – | – | rejected: %s %s | %s | – | – | %s |\n' "$name" "$(field code "$m")" \
+        "$(field element "$m" | tr _ ' ')" "$(cw load "$m")" "$(field peak_mib "$m")"
+    else
+      printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "$name" "$(field V "$m")" "$(field F "$m")" \
+        "$(field components "$m")" "$(field genus "$m")" "$(cw load "$m")" \
+        "$(cw homology "$m")" "$(cw basis "$m")" "$(field peak_mib "$m")"
+    fi
+  done
+fi
