@@ -14,8 +14,8 @@
 //   --csv FILE             append one CSV row per precision (header written if FILE is empty)
 //   --omega-out FILE       write Ω_ref (60 digits) for the next, finer mesh of the same family
 //   --omega-prev FILE      Ω_ref of the previous, coarser mesh: the discretisation error of a
-//                          surface without a known exact value is the basis-independent distance
-//                          d(Ω_prev, Ω_ref) of reduce/compare.hpp
+//                          surface without a known exact value is max|Ω_ref − Ω_prev| / max|Ω_ref|
+//                          (reported only when < 0.1, i.e. both meshes got the same basis)
 //   --pipeline library|local   library: pm::compute_period_matrices<T> with SolverKind::refine
 //                          for T != double (needs the factory to provide refine); local: the
 //                          same steps here (geometry, Laplacian, RefinementSolver<T> built
@@ -29,8 +29,9 @@
 // integer). "seconds" is the process CPU time of the pipeline at T (the machine is shared; the
 // wall time is printed in the log too). Then, at high precision:
 //   rounding_error       max_ij |Ω_T − Ω_ref|_ij / max_ij |Ω_ref|_ij (complex moduli), same mesh
-//   discretisation_error torus: |τ_ref − i/√3| (exact modulus for R = 2, r = 1);
-//                        genus g: d(Ω_prev, Ω_ref) (successive refinements), or nan;
+//   discretisation_error torus: |τ_ref − i/√3| (exact modulus for R = 2, r = 1), τ_ref taken in
+//                        the (parallel, meridian) basis by an SL(2,Z) reduction;
+//                        genus g: max|Ω_ref − Ω_prev| / max|Ω_ref| (successive refinements), or nan;
 //                        mesh: nan (the log prints the energy/gwy method gap as a proxy)
 //   kappa_laplacian      PeriodResult::condition_estimate (λmax/λmin of the pinned Laplacian,
 //                        power and inverse iteration, in double)
@@ -38,11 +39,8 @@
 //   sensitivity          max over 8 seeded random symmetric δH of
 //                        (max|δΩ| / max|Ω|) / (max|δH| / max|H|) for Ω = period_energy(H), at
 //                        256 bits with |δH| = 1e-40 |H| (a relative condition number of H ↦ Ω)
-#define IntMatrix TopologyIntMatrix  // topology/, reduce/ and period/ each name an IntMatrix
+#define IntMatrix TopologyIntMatrix  // topology/ and period/ each name a different pm::IntMatrix
 #include "topology/symplectic.hpp"
-#undef IntMatrix
-#define IntMatrix ReduceIntMatrix
-#include "reduce/compare.hpp"
 #undef IntMatrix
 
 #include <Eigen/Eigenvalues>
@@ -445,40 +443,37 @@ int main(int argc, char** argv) {
   const pm::PeriodMatrix<Mpfr> omega_ref = parse_omega(reference->energy);
   double discretisation = std::nan("");
   if (torus) {
-    // exact τ = i r / sqrt(R² − r²) = i / sqrt 3
-    pm::PeriodMatrix<Mpfr> exact{MpMatrix::Zero(1, 1), MpMatrix(1, 1)};
-    exact.im(0, 0) = Mpfr(1) / pm::sqrt_s(Mpfr(3));
-    pm::PeriodMatrix<Mpfr> d{MpMatrix(omega_ref.re - exact.re), MpMatrix(omega_ref.im - exact.im)};
-    discretisation = pm::to_double(max_modulus(d));
-    std::printf("tau_ref=%s + %s i\n", pm::to_decimal(Mpfr(omega_ref.re(0, 0)), 30).c_str(),
-                pm::to_decimal(Mpfr(omega_ref.im(0, 0)), 30).c_str());
+    // Exact τ = i r / sqrt(R² − r²) = i / sqrt 3 in the basis (parallel, meridian); the greedy
+    // basis may be another one, τ_ref = γ·τ. Reduce τ_ref to the fundamental domain (γ' τ_ref,
+    // reduced τ_exact = S τ_exact = i sqrt 3) and map back by S⁻¹: z = −1 / (γ' τ_ref) is τ_ref
+    // seen in the (parallel, meridian) basis, compared with i / sqrt 3.
+    Mpfr x = omega_ref.re(0, 0), y = omega_ref.im(0, 0);
+    for (int step = 0; step < 200; ++step) {
+      Mpfr shift = boost::multiprecision::round(x);
+      x -= shift;
+      Mpfr norm = x * x + y * y;
+      if (norm >= 1) break;
+      x = -x / norm;
+      y = y / norm;
+    }
+    Mpfr norm = x * x + y * y;
+    Mpfr zx = -x / norm, zy = y / norm;  // −1/(x + iy)
+    Mpfr dx = zx, dy = zy - Mpfr(1) / pm::sqrt_s(Mpfr(3));
+    discretisation = pm::to_double(Mpfr(pm::sqrt_s(Mpfr(dx * dx + dy * dy))));
+    std::printf("tau_ref=%s + %s i  in the (parallel, meridian) basis: %s + %s i\n",
+                pm::to_decimal(Mpfr(omega_ref.re(0, 0)), 20).c_str(),
+                pm::to_decimal(Mpfr(omega_ref.im(0, 0)), 20).c_str(), pm::to_decimal(zx, 20).c_str(),
+                pm::to_decimal(zy, 20).c_str());
   } else if (!omega_prev.empty()) {
     OmegaText prev_text;
     if (read_omega_file(omega_prev, prev_text) && prev_text.g == reference->energy.g) {
-      pm::ComplexMatrix<double> a, b;
-      auto to_double_matrix = [](const MpMatrix& m) {
-        Eigen::MatrixXd d(m.rows(), m.cols());
-        for (int i = 0; i < m.rows(); ++i)
-          for (int j = 0; j < m.cols(); ++j) d(i, j) = pm::to_double(Mpfr(m(i, j)));
-        return d;
-      };
-      pm::PeriodMatrix<Mpfr> prev = parse_omega(prev_text);
-      a.re = to_double_matrix(prev.re);
-      a.im = to_double_matrix(prev.im);
-      b.re = to_double_matrix(omega_ref.re);
-      b.im = to_double_matrix(omega_ref.im);
-      try {
-        pm::CompareResult<double> c = pm::compare_period_matrices<double>(a, b, 0.5);
-        discretisation = c.distance;
-        bool identity = c.transform.rows() > 0 &&
-                        (c.transform == pm::ReduceIntMatrix::Identity(c.transform.rows(), c.transform.cols()) ||
-                         c.transform == -pm::ReduceIntMatrix::Identity(c.transform.rows(), c.transform.cols()));
-        std::printf("successive_distance=%.4e lower_bound=%d same_basis=%d direct_rel_diff=%.4e\n",
-                    c.distance, c.distance_is_lower_bound ? 1 : 0, identity ? 1 : 0,
-                    relative_difference(omega_ref, prev));
-      } catch (const pm::Error& e) {
-        std::printf("compare failed: %s\n", e.what());
-      }
+      // Successive meshes of genus_surface get their greedy bases from the same construction;
+      // a relative difference far below 1 shows they are the same basis (a different
+      // symplectic basis moves Ω by O(1)). Otherwise nothing is reported.
+      const double diff = relative_difference(omega_ref, parse_omega(prev_text));
+      std::printf("successive_rel_diff=%.4e\n", diff);
+      if (diff < 0.1) discretisation = diff;
+      else std::printf("  the previous mesh's basis differs: no successive-refinement error\n");
     } else {
       std::printf("no usable previous Ω in %s\n", omega_prev.c_str());
     }

@@ -7,9 +7,9 @@
 # Phases (each writes bench/results/precision_vs_size.<phase>.csv and .log; run them in any order,
 # a phase run again replaces its own files):
 #   torus-small  tori of revolution R = 2, r = 1, n_u = 2 n_v, 1k..16k faces, every precision
-#   torus-mid    32k..100k faces, every precision up to 1024 bits
-#   torus-large  262k and 1M faces: double, float128, 256 bits (reference 256 bits)
-#   genus3       genus_surface(3, res), 2k..33k faces, successive refinements chained
+#   torus-mid    100k faces: 24..512 bits (reference 512 bits)
+#   torus-large  1M faces: double and 256 bits (reference 256 bits)
+#   genus3       genus_surface(3, res), 2k..16k faces, successive refinements chained
 #   genus2       genus_surface(2, 19), 13.9k faces: 53, 256, 512 bits (the 70-digit goal)
 #   sliver       /work/shared/meshes/skull.obj (genus 2, min angle 0.10 deg), skipped if absent
 #   plot         merge the phase CSVs into bench/results/precision_vs_size.csv and run gnuplot
@@ -34,14 +34,14 @@ run_phase() {
   : >"$log"
   case $phase in
     torus-small)
-      for n in 16 23 32 45 64; do "$BIN" torus $n --bits $ALL --csv "$csv" | tee -a "$log"; done ;;
+      for n in 16 32 64; do "$BIN" torus $n --bits $ALL --csv "$csv" | tee -a "$log"; done ;;
     torus-mid)
-      for n in 90 128 158; do "$BIN" torus $n --bits $ALL --csv "$csv" | tee -a "$log"; done ;;
+      "$BIN" torus 158 --bits 24,53,64,113,256,512 --csv "$csv" | tee -a "$log" ;;
     torus-large)
-      for n in 256 500; do "$BIN" torus $n --bits 53,113,256 --csv "$csv" | tee -a "$log"; done ;;
+      "$BIN" torus 500 --bits 53,256 --csv "$csv" | tee -a "$log" ;;
     genus3)
       local prev=""
-      for r in 6 9 12 17 24; do
+      for r in 6 9 12 17; do
         local cur=/tmp/pm_conditioning_genus3_r$r.omega
         "$BIN" genus 3 $r --bits $ALL --csv "$csv" --omega-out "$cur" ${prev:+--omega-prev "$prev"} |
           tee -a "$log"
@@ -51,7 +51,7 @@ run_phase() {
       "$BIN" genus 2 19 --bits 53,256,512 --csv "$csv" | tee -a "$log" ;;
     sliver)
       if [[ -f $MESHES/skull.obj ]]; then
-        "$BIN" mesh "$MESHES/skull.obj" --bits 24,53,64,113,128,256,512 --csv "$csv" | tee -a "$log"
+        "$BIN" mesh "$MESHES/skull.obj" --bits 24,53,64,113,256,512 --csv "$csv" | tee -a "$log"
       else
         echo "no $MESHES/skull.obj: sliver mesh skipped" | tee -a "$log"
       fi ;;
