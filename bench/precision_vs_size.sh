@@ -29,9 +29,8 @@ mkdir -p "$OUT"
 ALL=24,53,64,113,128,256,512,1024
 
 run_phase() {
-  local phase=$1 csv=$OUT/precision_vs_size.$1.csv log=$OUT/precision_vs_size.$1.log
-  : >"$csv"
-  : >"$log"
+  local phase=$1 csv=$OUT/precision_vs_size.$1.csv log=$OUT/precision_vs_size.$1.log part
+  if [[ $phase != plot ]]; then : >"$csv"; : >"$log"; fi
   case $phase in
     torus-small)
       for n in 16 32 64; do "$BIN" torus $n --bits $ALL --csv "$csv" | tee -a "$log"; done ;;
@@ -58,8 +57,10 @@ run_phase() {
     plot)
       local merged=$OUT/precision_vs_size.csv
       echo "surface,faces,bits,rounding_error,discretisation_error,kappa_laplacian,kappa_extraction,sensitivity,seconds" >"$merged"
-      for p in torus-small torus-mid torus-large genus3 genus2 sliver; do
-        [[ -s $OUT/precision_vs_size.$p.csv ]] && tail -n +2 "$OUT/precision_vs_size.$p.csv" >>"$merged"
+      for part in torus-small torus-mid torus-large genus3 genus2 sliver; do
+        if [[ -s $OUT/precision_vs_size.$part.csv ]]; then
+          tail -n +2 "$OUT/precision_vs_size.$part.csv" >>"$merged"
+        fi
       done
       (cd "$OUT" && gnuplot "$HERE/plot_precision.gp") ;;
     *) echo "unknown phase $phase" >&2; exit 2 ;;
