@@ -21,10 +21,9 @@ std::unique_ptr<SpdSolver<T>> make_spd_solver(const SolverOptions& options, int 
           return std::make_unique<CholmodSolver>();
         return std::make_unique<SimplicialLdltSolver<double>>("simplicial-ldlt");
       } else {
-        // HOOK (precision engineer): the default for T != double is still the direct factor
-        // over T; switch it to RefinementSolver<T>(options) here once refinement is validated
-        // as the default.
-        return std::make_unique<SimplicialLdltSolver<T>>("direct(simplicial-ldlt)");
+        // Mixed-precision refinement on a double factor, CG over T on stagnation
+        // (proofs/precision.md §1–§3; validated in tests/solve/test_refine.cpp).
+        return std::make_unique<RefinementSolver<T>>(options);
       }
     case SolverKind::simplicial_ldlt:
       return std::make_unique<SimplicialLdltSolver<T>>("simplicial-ldlt");
