@@ -15,6 +15,11 @@ SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::
   Mat A = (A0 + A0.transpose()) / T(2);
   Mat V = Mat::Identity(n, n);
   const T u = unit_roundoff<T>();
+  // Each rotation leaves off-diagonal rounding of order u·|A| behind, so "off <= u·scale" can be
+  // out of reach at some precisions: stop at a small multiple 4n·u, or once the off-diagonal
+  // mass is below sqrt(u)·scale and a sweep no longer reduces it (convergence is quadratic).
+  const T tol = u * T(4 * (n + 1));
+  T previous_off = -1;
   for (int sweep = 0;; ++sweep) {
     T off = 0, scale = 0;
     for (Eigen::Index p = 0; p < n; ++p) {
@@ -22,7 +27,9 @@ SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::
       for (Eigen::Index q = p + 1; q < n; ++q)
         if (abs_s(T(A(p, q))) > off) off = abs_s(T(A(p, q)));
     }
-    if (off == 0 || off <= u * scale) break;
+    if (off == 0 || off <= tol * scale) break;
+    if (previous_off >= 0 && off >= previous_off && off <= sqrt_s(u) * scale) break;
+    previous_off = off;
     if (sweep >= 100) throw Error(ErrorCode::numerical_failure, "Jacobi eigensolver did not converge");
     for (Eigen::Index p = 0; p < n; ++p)
       for (Eigen::Index q = p + 1; q < n; ++q) {
