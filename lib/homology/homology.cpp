@@ -1,6 +1,8 @@
 #include "homology/homology.hpp"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -46,14 +48,33 @@ SparseIntMatrix boundary_matrix_2(const Complex& c, const std::vector<int>& sign
 
 SparseIntMatrix boundary_matrix_2(const Complex& c) { return boundary_matrix_2(c, halfedge_signs(c)); }
 
+int count_components_of_1_skeleton(const Complex& c) {
+  // Union-find with path halving; the root of a merged pair is the smaller index (deterministic).
+  std::vector<int> parent(c.num_vertices);
+  for (int v = 0; v < c.num_vertices; ++v) parent[v] = v;
+  auto root = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  int components = c.num_vertices;
+  for (int e = 0; e < c.num_edges(); ++e) {
+    int a = root(c.edge_tail(e)), b = root(c.edge_head(e));
+    if (a == b) continue;
+    if (a > b) std::swap(a, b);
+    parent[b] = a;
+    --components;
+  }
+  return components;
+}
+
 HomologyGroups compute_homology(const Complex& c, const std::vector<int>& sign) {
-  const SmithForm s1 = compute_smith_form(boundary_matrix_1(c));
+  // d1 needs no Smith form: rank d1 = V - #components, all invariant factors 1 (Theorem D1).
+  const int r1 = c.num_vertices - count_components_of_1_skeleton(c);
   const SmithForm s2 = compute_smith_form(boundary_matrix_2(c, sign));
   HomologyGroups g;
-  g.rank_boundary_1 = s1.rank();
+  g.rank_boundary_1 = r1;
   g.rank_boundary_2 = s2.rank();
-  g.betti = {c.num_vertices - s1.rank(), c.num_edges() - s1.rank() - s2.rank(), c.num_faces() - s2.rank()};
-  g.torsion[0] = s1.nontrivial_invariant_factors();
+  g.betti = {c.num_vertices - r1, c.num_edges() - r1 - s2.rank(), c.num_faces() - s2.rank()};
   g.torsion[1] = s2.nontrivial_invariant_factors();
   return g;
 }

@@ -44,9 +44,14 @@ struct HomologyGroups {
   int rank_boundary_2 = 0;                           ///< rank d2
 };
 
-/// Exact homology from the Smith normal forms of d1 and d2 (proofs/homology.md, Theorem H):
-/// betti = (V - r1, E - r1 - r2, F - r2), torsion of H_0 = invariant factors > 1 of d1, of H_1 =
-/// those of d2, H_2 = ker d2 is free. About O(nnz log nnz) on a surface mesh.
+/// Number of connected components of the 1-skeleton (vertices and edges; an isolated vertex is a
+/// component). One union-find pass over the edges, O(E α(V)).
+int count_components_of_1_skeleton(const Complex& complex);
+
+/// Exact homology (proofs/homology.md, Theorem H): betti = (V - r1, E - r1 - r2, F - r2), torsion
+/// of H_1 = invariant factors > 1 of d2's Smith form, H_0 and H_2 = ker d2 free. r1 = rank d1 =
+/// V - count_components_of_1_skeleton (Theorem D1: d1's invariant factors are all 1, so no
+/// Smith form of d1 is computed). About O(nnz log nnz) on a surface mesh.
 HomologyGroups compute_homology(const Complex& complex);
 HomologyGroups compute_homology(const Complex& complex, const std::vector<int>& halfedge_sign);
 

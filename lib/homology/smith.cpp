@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <string>
 #include <tuple>
 
@@ -179,9 +178,16 @@ class SparseEliminator {
   }
 
   void run() {
-    while (!heap_.empty()) {
-      auto [count, kind, line] = heap_.top();
-      heap_.pop();
+    while (queued_items_ > 0) {
+      // Bucket queue: the lowest nonempty count, first in first out within it.
+      while (bucket_head_[lowest_bucket_] == buckets_[lowest_bucket_].size()) {
+        buckets_[lowest_bucket_].clear();
+        bucket_head_[lowest_bucket_] = 0;
+        ++lowest_bucket_;
+      }
+      const int count = lowest_bucket_;
+      const auto [kind, line] = buckets_[count][bucket_head_[count]++];
+      --queued_items_;
       int& queued = kind == kRow ? row_queued_[line] : col_queued_[line];
       if (queued == count) queued = -1;
       if (kind == kRow ? (row_done_[line] || row_count_[line] != count)
@@ -223,14 +229,19 @@ class SparseEliminator {
 
  private:
   static constexpr int kRow = 0, kCol = 1;
-  using HeapItem = std::tuple<int, int, int>;  // (count, kind, index): smallest first
 
   // Queues a line at its current count, unless it is already queued at that count.
   void push(int kind, int line) {
     int count = kind == kRow ? row_count_[line] : col_count_[line];
     int& queued = kind == kRow ? row_queued_[line] : col_queued_[line];
     if (count > 0 && queued != count) {
-      heap_.emplace(count, kind, line);
+      if (count >= static_cast<int>(buckets_.size())) {
+        buckets_.resize(count + 1);
+        bucket_head_.resize(count + 1, 0);
+      }
+      buckets_[count].emplace_back(kind, line);
+      lowest_bucket_ = std::min(lowest_bucket_, count);
+      ++queued_items_;
       queued = count;
     }
   }
@@ -365,7 +376,12 @@ class SparseEliminator {
   std::vector<int> row_count_, col_count_;
   std::vector<char> row_done_, col_done_;
   std::vector<int> row_queued_, col_queued_;  // count a line is queued at, or -1
-  std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>> heap_;
+  // Queued lines by count: buckets_[c] holds (kind, line) pairs pushed at count c, in push order;
+  // entries before bucket_head_[c] were popped. No nonempty bucket lies below lowest_bucket_.
+  std::vector<std::vector<std::pair<int, int>>> buckets_;
+  std::vector<std::size_t> bucket_head_;
+  int lowest_bucket_ = 0;
+  std::size_t queued_items_ = 0;
   std::vector<int> col_others_, row_others_;
   std::vector<Update> updates_;
 };

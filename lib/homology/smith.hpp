@@ -83,7 +83,8 @@ struct SmithForm {
 
 /// Exact Smith normal form of a sparse matrix. Phase 1 eliminates on unit pivots (+-1) chosen
 /// Markowitz-style: repeatedly the row or column with the fewest nonzeros, and in it the unit
-/// entry whose crossing line has the fewest nonzeros (singletons first: leaf elimination). On a
+/// entry whose crossing line has the fewest nonzeros (singletons first: leaf elimination); lines of
+/// equal count are served first-queued-first from a bucket queue (O(1) per push/pop). On a
 /// surface's boundary operators this is exactly spanning-tree contraction (d1) and dual-tree
 /// face merging (d2), so it eliminates everything but the homology in about O(nnz log nnz).
 /// Phase 2 runs dense_smith_form's algorithm on the remaining nonzero block (GMP entries).

@@ -220,9 +220,25 @@ void check_generators(const Complex& c, const std::vector<int>& signs, const Hom
   CHECK(order == expected);
 }
 
+// compute_homology takes rank d1 from a union-find pass (Theorem D1); the Smith form route must
+// give the same rank, no invariant factor > 1, and hence the same Betti numbers and torsion.
+void check_d1_routes_agree(const Complex& c, const std::vector<int>& signs, const HomologyGroups& h) {
+  const SmithForm s1 = compute_smith_form(boundary_matrix_1(c));
+  const SmithForm s2 = compute_smith_form(boundary_matrix_2(c, signs));
+  CHECK(s1.rank() == c.num_vertices - count_components_of_1_skeleton(c));
+  CHECK(s1.rank() == h.rank_boundary_1);
+  CHECK(s1.nontrivial_invariant_factors().empty());
+  CHECK(h.torsion[0] == s1.nontrivial_invariant_factors());
+  const std::array<int, 3> betti_smith{c.num_vertices - s1.rank(), c.num_edges() - s1.rank() - s2.rank(),
+                                       c.num_faces() - s2.rank()};
+  CHECK(h.betti == betti_smith);
+  CHECK(h.torsion[1] == s2.nontrivial_invariant_factors());
+}
+
 HomologyGroups check_all(const Complex& c, const std::vector<int>& signs) {
   check_boundary_of_boundary(c, signs);
   const HomologyGroups h = compute_homology(c, signs);
+  check_d1_routes_agree(c, signs, h);
   CHECK(h.betti[0] - h.betti[1] + h.betti[2] == c.euler_characteristic());
   CHECK(h.torsion[2].empty());
   check_generators(c, signs, h);
