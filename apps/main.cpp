@@ -34,7 +34,12 @@ const char* kUsage = R"(usage:
 period options:
   --method energy|gwy|all     methods shown (JSON always holds all); default energy
   --json                      print the versioned JSON result instead of the report
-  --precision P               double | long-double | float128 | BITS (24..4096, MPFR) ; default double
+  --precision P               double | long-double | float128 | BITS (24..4096, MPFR) | exact ; default double
+  --exact-input               parse decimal coordinates/lengths exactly (exact mode)
+  --digits N                  digits printed in exact mode (default 40)
+  --verify                    recompute at twice the bits and report the agreeing digits
+  --certify                   rigorous interval enclosure of diag Im Omega of the polyhedral surface
+  --no-error-estimate         skip the residual-based estimate of the correct digits
   --solver S                  auto | direct | cholmod | refine | cg ; default auto
   --intrinsic-delaunay        flip to the intrinsic Delaunay triangulation first
   --no-double                 fail on open surfaces instead of doubling them
@@ -59,7 +64,7 @@ struct Args {
 
 const std::vector<std::string> kFlags = {"--json", "--intrinsic-delaunay", "--no-double", "--quiet",
                                          "--triangulate", "--punch-euclidean", "--help", "--exact-input",
-                                         "--jitter-random"};
+                                         "--jitter-random", "--verify", "--certify", "--no-error-estimate"};
 
 Args parse_args(int argc, char** argv, int first) {
   Args a;
@@ -178,6 +183,10 @@ int run_period(const Args& a, const std::vector<Surface>& surfaces, const std::s
   opt.intrinsic_delaunay = a.has("--intrinsic-delaunay");
   opt.allow_double = !a.has("--no-double");
   opt.exact_input = a.has("--exact-input");
+  opt.verify = a.has("--verify");
+  opt.certify = a.has("--certify");
+  opt.error_estimate = !a.has("--no-error-estimate");
+  opt.exact_digits = int_arg(a, "--digits", 40);
   opt.solver.kind = solver_kind(a.get("--solver", "auto"));
   opt.root_vertex = int_arg(a, "--root", 0);
   if (a.has("--cycles")) {
@@ -207,7 +216,7 @@ int run_period(const Args& a, const std::vector<Surface>& surfaces, const std::s
 int cmd_period(const Args& a) {
   check_known(a, {"--method", "--json", "--precision", "--solver", "--intrinsic-delaunay", "--no-double", "--cycles",
                   "--dump", "--triangulate", "--punch", "--punch-radius", "--punch-euclidean", "--root", "--quiet",
-                  "--exact-input"});
+                  "--exact-input", "--verify", "--certify", "--no-error-estimate", "--digits"});
   if (a.positional.size() != 1) throw Error(ErrorCode::usage, "period needs exactly one MESH");
   return run_period(a, load_input(a, a.positional[0], false), a.positional[0]);
 }

@@ -109,11 +109,13 @@ std::string render_period(const JsonValue& doc, const std::string& method) {
       os << "  period matrix: empty (genus 0)\n";
       continue;
     }
-    os << "  precision: " << c.at("precision").as_string() << ", solver: "
-       << c.at("solver").at("method").as_string() << " (relative residual "
-       << c.at("solver").at("relative_residual").as_string() << ")\n";
-    std::vector<std::string> names;
+    os << "  precision: " << c.at("precision").as_string();
+    if (const JsonValue* solver = c.find("solver"))
+      os << ", solver: " << solver->at("method").as_string() << " (relative residual "
+         << solver->at("relative_residual").as_string() << ")";
+    os << "\n";
     // The two extractions are always reported side by side; --method picks the one shown first.
+    std::vector<std::string> names;
     if (method == "all") names = {"energy", "gwy", "gwy_reading2"};
     else if (method == "gwy") names = {"gwy", "energy"};
     else names = {"energy", "gwy"};
@@ -122,9 +124,17 @@ std::string render_period(const JsonValue& doc, const std::string& method) {
       os << "\n  Omega (" << name << (name == "energy" ? ", default" : "") << "):\n";
       matrix_block(os, "    Re = ", m.at("period_matrix").at("re"), 8);
       matrix_block(os, "    Im = ", m.at("period_matrix").at("im"), 8);
-      os << "    eigenvalues of Im:";
-      for (const auto& e : m.at("diagnostics").at("im_eigenvalues").as_array()) os << " " << shorten(e.as_string(), 8);
-      os << "\n";
+      if (const JsonValue* diag = m.find("diagnostics")) {
+        os << "    eigenvalues of Im:";
+        for (const auto& e : diag->at("im_eigenvalues").as_array()) os << " " << shorten(e.as_string(), 8);
+        os << "\n";
+      }
+    }
+    if (const JsonValue* exact = c.find("exact")) {
+      os << "  exact mode: H, W and S are exact rationals (see --json); W = J: "
+         << text_of(exact->at("W_equals_J")) << "\n";
+      if (const JsonValue* tau = exact->find("tau")) os << "  tau (closed form): " << tau->at("text").as_string() << "\n";
+      continue;
     }
     os << "\n  diagnostics                  ";
     for (const auto& n : names) os << n << std::string(16 - std::min<size_t>(15, n.size()), ' ');
@@ -144,6 +154,18 @@ std::string render_period(const JsonValue& doc, const std::string& method) {
        << text_of(d0.at("wedge_minus_j")) << ", harmonic residual = " << text_of(d0.at("max_harmonic_residual"))
        << ", negative weights = " << text_of(d0.at("negative_weights")) << ", cond(L) ~ "
        << text_of(d0.at("laplacian_condition_estimate")) << "\n";
+    if (const JsonValue* ee = c.find("error_estimate"))
+      os << "  correct digits of the discrete Omega (energy): " << text_of(ee->at("correct_digits"))
+         << " (estimated error " << text_of(ee->at("omega_error")) << "; " << text_of(ee->at("how")) << ")\n";
+    if (const JsonValue* v = c.find("verify"))
+      os << "  --verify at " << text_of(v->at("bits")) << " bits: min agreeing digits "
+         << text_of(v->at("min_agreeing_digits")) << "\n";
+    if (const JsonValue* cert = c.find("certify")) {
+      os << "  --certify (rigorous, polyhedral surface): diag Im Omega in";
+      for (const auto& iv : cert->at("im_diagonal").as_array())
+        os << " [" << iv.at("lower").as_string() << ", " << iv.at("upper").as_string() << "]";
+      os << "\n";
+    }
     const JsonValue& b = c.at("bounds");
     os << "  enclosure of Im Omega of the polyhedral surface (Loewner order): width " << text_of(b.at("width")) << "\n";
     matrix_block(os, "    lower = ", b.at("im_lower"), 8);

@@ -1,5 +1,7 @@
 #include "pipeline/analysis.hpp"
 
+#include "pipeline/precision_analysis.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -257,13 +259,14 @@ JsonValue diagnostics_json(const MethodDiagnostics<T>& d, const PeriodResult<T>&
 }
 
 template <class T>
-void compute_numeric(const Complex& complex, const std::vector<T>& sq,
-                          const SymplecticBasis& basis, const AnalysisOptions& options,
-                          double topology_seconds, PeriodDump* dump, JsonValue& j) {
+void compute_numeric(const Surface& input, const DoubledSurface* d, const Complex& complex,
+                     const std::vector<T>& sq, const SymplecticBasis& basis,
+                     const AnalysisOptions& options, double topology_seconds, PeriodDump* dump,
+                     JsonValue& j) {
   PeriodOptions po;
   po.harmonic.solver = options.solver;
   po.intrinsic_delaunay = options.intrinsic_delaunay;
-  po.keep_harmonic_forms = options.keep_forms && dump != nullptr;
+  po.keep_harmonic_forms = (options.keep_forms && dump != nullptr) || options.error_estimate;
   auto t0 = Clock::now();
   PeriodResult<T> r = compute_period_matrices<T>(complex, sq, basis.dual_cochains, po);
   double total = seconds_since(t0);
@@ -297,6 +300,10 @@ void compute_numeric(const Complex& complex, const std::vector<T>& sq,
   disc.set("flips", num(r.flips));
   disc.set("star_wedge_defect", scalar_json(r.star_wedge_defect));
   j.set("discretisation", std::move(disc));
+  if (options.error_estimate)
+    j.set("error_estimate", error_estimate_fields<T>(complex, sq, basis.dual_cochains, po, r));
+  if (options.verify) j.set("verify", verify_fields<T>(input, d, basis.dual_cochains, po, r));
+  if (options.certify) j.set("certify", certify_fields(input, d, basis.dual_cochains, options.exact_input));
   JsonValue timing = JsonValue::make_object();
   timing.set("topology_s", str(to_decimal(topology_seconds, 3)));
   timing.set("geometry_s", str(to_decimal(r.seconds_geometry, 3)));
@@ -308,7 +315,7 @@ void compute_numeric(const Complex& complex, const std::vector<T>& sq,
     dump->tables.push_back({"H", matrix_table<T>(r.H)});
     dump->tables.push_back({"W", matrix_table<T>(r.W)});
     dump->tables.push_back({"S", matrix_table<T>(r.S)});
-    if (po.keep_harmonic_forms) dump->tables.push_back({"harmonic_forms", matrix_table<T>(r.harmonic_forms)});
+    if (options.keep_forms) dump->tables.push_back({"harmonic_forms", matrix_table<T>(r.harmonic_forms)});
   }
 }
 
@@ -342,7 +349,7 @@ void numeric_for(const Surface& input, const DoubledSurface* d, const Symplectic
     std::vector<T> sq = squared_lengths<T>(input);
     if (d) sq = pull_back_edge_values(*d, sq);
     const Complex& complex = d ? d->surface.complex : input.complex;
-    compute_numeric<T>(complex, sq, basis, options, topology_seconds, dump, j);
+    compute_numeric<T>(input, d, complex, sq, basis, options, topology_seconds, dump, j);
   } catch (const Error& e) {
     rethrow_in_input_numbering(e, input, d);
   }
@@ -494,8 +501,16 @@ JsonValue period_json(const Surface& s, int index, const AnalysisOptions& option
       numeric_for<Mpfr>(s, d, basis, options, topo_seconds, dump, j);
       break;
     }
-    case PrecisionSpec::Kind::exact:
-      throw Error(ErrorCode::unsupported_precision, "exact precision is served by the exact pipeline", "exact");
+    case PrecisionSpec::Kind::exact: {
+      std::vector<Rational> sq = exact_lengths_for(s, options.exact_input);
+      if (d) sq = pull_back_edge_values(*d, sq);
+      JsonValue fields = exact_period_fields(work.complex, sq, basis.dual_cochains, options.exact_digits);
+      for (auto& [key, value] : fields.as_object()) j.set(key, std::move(value));
+      JsonValue timing = JsonValue::make_object();
+      timing.set("topology_s", str(to_decimal(topo_seconds, 3)));
+      j.set("timings", std::move(timing));
+      break;
+    }
   }
   if (d) {
     // Re Ω of the double: 0 for the adapted genus-0 basis; otherwise K/2 with K integral (report).

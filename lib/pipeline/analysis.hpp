@@ -35,6 +35,10 @@ struct AnalysisOptions {
   /// User cycles (--cycles): closed vertex walks in the input's numbering; empty: computed basis.
   std::vector<std::vector<std::int64_t>> user_cycles;
   bool keep_forms = false;  ///< keep the per-edge harmonic forms and matrices (for --dump)
+  bool error_estimate = true;  ///< residual-based estimate of the correct digits (proofs/error-bounds.md)
+  bool verify = false;         ///< --verify: recompute at twice the bits, report agreeing digits
+  bool certify = false;        ///< --certify: rigorous enclosure of diag Im Ω of the polyhedral surface
+  int exact_digits = 40;       ///< digits printed in exact mode
   int root_vertex = 0;      ///< base point of the greedy loops (component numbering)
 };
 
