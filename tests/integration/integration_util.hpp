@@ -1,9 +1,6 @@
 // Helpers of the integration tests: the whole library through its public API (pipeline/analysis.hpp
-// produces the JSON the CLI prints; reduce/compare.hpp reads its period matrices back).
-//
-// Note: reduce/symplectic.hpp and period/period_matrix.hpp both declare pm::IntMatrix (int64_t vs
-// long long entries) and pm::symplectic_inverse / pm::is_symplectic, so one translation unit
-// cannot include both; these tests read period matrices through the JSON of period_json.
+// produces the JSON the CLI prints; reduce/compare.hpp reads its period matrices back, so the
+// tests see exactly the printed decimal strings).
 #pragma once
 #include <doctest/doctest.h>
 
