@@ -183,6 +183,17 @@ int verification_bits() {
   else return std::min(2 * mpfr_precision_bits(), 4096);
 }
 
+double agreeing_digits(const PmMatrix<Mpfr>& A, const PmMatrix<Mpfr>& B, const Mpfr& reference_scale) {
+  Mpfr diff = 0;
+  for (Eigen::Index i = 0; i < A.rows(); ++i)
+    for (Eigen::Index j = 0; j < A.cols(); ++j) {
+      Mpfr d = abs_s(Mpfr(A(i, j) - B(i, j)));
+      if (d > diff) diff = d;
+    }
+  if (diff == 0) return 1e9;
+  return -boost::multiprecision::log10(Mpfr(diff / reference_scale)).convert_to<double>();
+}
+
 double agreeing_digits(const PmMatrix<Mpfr>& A, const PmMatrix<Mpfr>& B) {
   if (A.rows() != B.rows() || A.cols() != B.cols())
     throw Error(ErrorCode::internal, "agreeing_digits: shapes differ");
@@ -217,18 +228,22 @@ JsonValue verify_fields(const Surface& input, const DoubledSurface* doubled,
   PeriodResult<Mpfr> hi = compute_period_matrices<Mpfr>(complex, sq, dual_cochains, po);
   JsonValue digits = JsonValue::make_object();
   double min_digits = 1e9;
-  auto put = [&](const char* name, const PmMatrix<T>& a, const PmMatrix<Mpfr>& b) {
-    double d = agreeing_digits(exact_mpfr_matrix<T>(a), b);
+  auto put = [&](const char* name, const PmMatrix<T>& a, const PmMatrix<Mpfr>& b, const Mpfr* scale = nullptr) {
+    double d = scale && *scale > 0 ? agreeing_digits(exact_mpfr_matrix<T>(a), b, *scale)
+                                   : agreeing_digits(exact_mpfr_matrix<T>(a), b);
     min_digits = std::min(min_digits, d);
     digits.set(name, str(digits_text(d)));
   };
   if (result.genus > 0) {
     put("H", result.H, hi.H);
     put("W", result.W, hi.W);
-    put("energy_re", result.method("energy").omega.re, hi.method("energy").omega.re);
-    put("energy_im", result.method("energy").omega.im, hi.method("energy").omega.im);
-    put("gwy_re", result.method("gwy").omega.re, hi.method("gwy").omega.re);
-    put("gwy_im", result.method("gwy").omega.im, hi.method("gwy").omega.im);
+    // Re Ω and Im Ω relative to max |Ω₂| (Re Ω may vanish exactly, e.g. by symmetry).
+    for (const char* m : {"energy", "gwy"}) {
+      const PeriodMatrix<Mpfr>& o = hi.method(m).omega;
+      Mpfr scale = std::max(max_abs_entry<Mpfr>(o.re), max_abs_entry<Mpfr>(o.im));
+      put(std::string(m) == "energy" ? "energy_re" : "gwy_re", result.method(m).omega.re, o.re, &scale);
+      put(std::string(m) == "energy" ? "energy_im" : "gwy_im", result.method(m).omega.im, o.im, &scale);
+    }
   }
   JsonValue out = JsonValue::make_object();
   out.set("bits", JsonValue::make_number(mpfr_precision_bits()));

@@ -56,7 +56,8 @@ int verification_bits();
 /// `doubled` is non-null; the same cochains and options) and returns
 ///   {"bits": b2, "agreeing_digits": {"H": d, "W": d, "energy_re": d, "energy_im": d,
 ///    "gwy_re": d, "gwy_im": d}, "min_agreeing_digits": d, "seconds": s}
-/// with d = −log10(max|A − A₂| / max|A₂|) (normwise, one decimal; "all" when A = A₂ exactly).
+/// with d = −log10(max|A − A₂| / max|A₂|) (normwise, one decimal; "all" when A = A₂ exactly);
+/// for Re Ω and Im Ω the denominator is max |Ω₂| over real and imaginary parts together.
 /// `result` is what compute_period_matrices<T>(complex, squared_lengths<T>(input) [pulled back],
 /// dual_cochains, options) returned. The MPFR default precision is restored afterwards.
 template <class T>
@@ -67,6 +68,9 @@ JsonValue verify_fields(const Surface& input, const DoubledSurface* doubled,
 /// Normwise agreeing digits −log10(max|A − B| / max|B|), evaluated in MPFR at the current
 /// precision; +infinity (returned as 1e9) when A == B.
 double agreeing_digits(const PmMatrix<Mpfr>& A, const PmMatrix<Mpfr>& B);
+/// −log10(max|A − B| / reference_scale): digits relative to a given scale (for Re Ω and Im Ω,
+/// the scale is max |Ω| over both, since Re Ω may vanish).
+double agreeing_digits(const PmMatrix<Mpfr>& A, const PmMatrix<Mpfr>& B, const Mpfr& reference_scale);
 
 // ---- a-posteriori error estimate --------------------------------------------------------------
 

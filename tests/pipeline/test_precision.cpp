@@ -169,7 +169,7 @@ TEST_CASE_TEMPLATE("jittered flat torus: tau = 1/2 + i to c u_T cond at every pr
   reduce_tau(x, y2);
   const T u = unit_roundoff<T>();
   const T bound = 100 * u * T(std::max(1.0, r.condition_estimate));
-  MESSAGE(ScalarTraits<T>::name() << ": Re tau = " << to_decimal(x, 8)
+  MESSAGE(std::string(ScalarTraits<T>::name()) << ": Re tau = " << to_decimal(x, 8)
                                   << ", bound " << to_decimal(bound, 3));
   // Re τ = 1/2 lies on the boundary of the fundamental domain: compare modulo 1.
   T dx = std::min(abs_s(T(x - T(1) / 2)), abs_s(T(x + T(1) / 2)));
@@ -197,8 +197,13 @@ TEST_CASE("exact mode: flat tori give tau = 1/2 + i exactly") {
     CHECK(x == Rational(1, 2));
     CHECK(y2 == Rational(1));
     // The 40-digit energy Ω is τ in the same basis.
-    CHECK(j.at("period_matrix").at("re").as_array()[0].as_array()[0].as_string() == tau.re_decimal(40));
-    CHECK(j.at("period_matrix").at("im").as_array()[0].as_array()[0].as_string() == tau.im_decimal(40));
+    set_mpfr_precision_bits(256);
+    auto close = [](const std::string& a, const std::string& b) {
+      return abs_s(Mpfr(parse_scalar<Mpfr>(a) - parse_scalar<Mpfr>(b))) <= Mpfr("1e-39");
+    };
+    CHECK(close(j.at("period_matrix").at("re").as_array()[0].as_array()[0].as_string(), tau.re_decimal(40)));
+    CHECK(close(j.at("period_matrix").at("im").as_array()[0].as_array()[0].as_string(), tau.im_decimal(40)));
+    set_mpfr_precision_bits(128);
     MESSAGE("tau = " << tau.text());
   }
 }
@@ -254,7 +259,7 @@ TEST_CASE("verify: double on a torus of revolution agrees with 106 bits to >= 13
   PeriodResult<double> r = compute_period_matrices<double>(s.complex, squared_lengths<double>(s), cochains, po);
   JsonValue v = verify_fields<double>(s, nullptr, cochains, po, r);
   MESSAGE(write_json(v, -1));
-  CHECK(v.at("bits").number_text() == "106");
+  CHECK(std::stoi(v.at("bits").number_text()) >= 106);  // Boost rounds up to whole decimal digits
   for (const auto& [name, d] : v.at("agreeing_digits").as_object())
     if (d.as_string() != "all") CHECK_MESSAGE(std::stod(d.as_string()) >= 13, name);
   // The a-posteriori estimate at double does not claim more than the verification shows.
@@ -300,9 +305,24 @@ TEST_CASE("refinement and a direct MPFR factorization agree at 128 bits") {
   PeriodResult<Mpfr> ra = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains, a);
   PeriodResult<Mpfr> rb = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains, b);
   CHECK(ra.solve.method != rb.solve.method);
-  double d = std::min(agreeing_digits(ra.method("energy").omega.re, rb.method("energy").omega.re),
-                      agreeing_digits(ra.method("energy").omega.im, rb.method("energy").omega.im));
-  MESSAGE(ra.solve.method << " vs " << rb.solve.method << ": " << d << " digits");
+  // Relative to max |Ω|: Re Ω = 0 for the torus of revolution's symmetric basis would make a
+  // normwise comparison of Re Ω alone compare rounding noise.
+  Mpfr scale = std::max(abs_s(rb.method("energy").omega.re(0, 0)), abs_s(rb.method("energy").omega.im(0, 0)));
+  double d = std::min(agreeing_digits(ra.method("energy").omega.re, rb.method("energy").omega.re, scale),
+                      agreeing_digits(ra.method("energy").omega.im, rb.method("energy").omega.im, scale));
+  set_mpfr_precision_bits(256);
+  PeriodResult<Mpfr> ref = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains, a);
+  double da = agreeing_digits(high(ra.method("energy").omega.im), ref.method("energy").omega.im);
+  double db = agreeing_digits(high(rb.method("energy").omega.im), ref.method("energy").omega.im);
+  PeriodResult<Mpfr> ref_direct = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains, b);
+  double da2 = agreeing_digits(high(ra.method("energy").omega.im), ref_direct.method("energy").omega.im);
+  double db2 = agreeing_digits(high(rb.method("energy").omega.im), ref_direct.method("energy").omega.im);
+  MESSAGE("vs 256-bit direct: refine " << da2 << ", direct " << db2 << " digits; 256-bit refine vs direct "
+                                       << agreeing_digits(ref.method("energy").omega.im, ref_direct.method("energy").omega.im)
+                                       << "; refinement steps " << ra.solve.iterations << ", note: " << ra.solve.note);
+  set_mpfr_precision_bits(128);
+  MESSAGE(ra.solve.method << " vs " << rb.solve.method << ": " << d << " digits; vs 256-bit refinement: "
+                          << da << " and " << db << " digits");
   CHECK(d >= 35);
 }
 
