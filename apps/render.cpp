@@ -170,7 +170,8 @@ std::string render_period(const JsonValue& doc, const std::string& method) {
     os << "  enclosure of Im Omega of the polyhedral surface (Loewner order): width " << text_of(b.at("width")) << "\n";
     matrix_block(os, "    lower = ", b.at("im_lower"), 8);
     matrix_block(os, "    upper = ", b.at("im_upper"), 8);
-    if (const JsonValue* r = c.find("max_abs_re")) os << "  max |Re Omega| = " << text_of(*r) << "\n";
+    if (const JsonValue* r = c.find("max_abs_re_minus_half_K"))
+      os << "  real structure of the double: max |Re Omega - K/2| = " << text_of(*r) << " (K in --json)\n";
     const JsonValue& t = c.at("timings");
     os << "  time: topology " << text_of(t.at("topology_s")) << " s, harmonic forms " << text_of(t.at("harmonic_s"))
        << " s, periods " << text_of(t.at("periods_s")) << " s\n";

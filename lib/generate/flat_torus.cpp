@@ -20,6 +20,15 @@ using ExactRational =
 using generate_detail::LiftedMesh;
 using generate_detail::SplitMix64;
 
+/// Base-10 integer from decimal digits (an optional leading '-'). Boost's string constructor
+/// would read a leading 0 as octal ("017" = 15), so the base is given explicitly.
+boost::multiprecision::mpz_int decimal_integer(const std::string& digits) {
+  boost::multiprecision::mpz_int z;
+  if (mpz_set_str(z.backend().data(), digits.c_str(), 10) != 0)
+    throw Error(ErrorCode::usage, "not a decimal integer", digits);
+  return z;
+}
+
 ExactRational parse_rational(const std::string& text) {
   auto bad = [&]() { return Error(ErrorCode::usage, "not an exact rational number: '" + text + "'"); };
   std::string s;
@@ -32,7 +41,7 @@ ExactRational parse_rational(const std::string& text) {
     if (i == digits.size()) throw bad();
     for (size_t k = i; k < digits.size(); ++k)
       if (!std::isdigit(static_cast<unsigned char>(digits[k]))) throw bad();
-    return ExactRational(boost::multiprecision::mpz_int(digits[0] == '+' ? digits.substr(1) : digits));
+    return ExactRational(decimal_integer(digits[0] == '+' ? digits.substr(1) : digits));
   };
   if (slash != std::string::npos) {
     ExactRational p = parse_integer(s.substr(0, slash)), q = parse_integer(s.substr(slash + 1));
@@ -65,7 +74,7 @@ ExactRational parse_rational(const std::string& text) {
     exponent = std::stol(e[0] == '+' ? e.substr(1) : e);
   }
   exponent -= fraction_digits;
-  ExactRational value{boost::multiprecision::mpz_int(mantissa)};
+  ExactRational value{decimal_integer(mantissa)};
   ExactRational ten_power{boost::multiprecision::mpz_int(1)};
   for (long k = 0; k < std::labs(exponent); ++k) ten_power *= 10;
   value = exponent >= 0 ? value * ten_power : value / ten_power;

@@ -264,7 +264,12 @@ MethodResult<T> evaluate_method(const std::string& name, const PmMatrix<T>& H,
     T rel = abs_s(T(energy - r.omega.im(j, j))) / abs_s(T(r.omega.im(j, j)));
     if (rel > d.energy_identity_defect) d.energy_identity_defect = rel;
   }
-  for (const IntMatrix& M : covariance_test_set(static_cast<int>(g))) {
+  // The fixed test set has 3g + g(g-1)/2 elements; at high genus (e.g. 133) its first 64 keep the
+  // diagnostic cheap (each costs an extraction of O(g^3)) and still cover the first handles.
+  const std::vector<IntMatrix> test_set = covariance_test_set(static_cast<int>(g));
+  const size_t used = std::min<size_t>(test_set.size(), 64);
+  for (size_t t = 0; t < used; ++t) {
+    const IntMatrix& M = test_set[t];
     PeriodMatrix<T> moved = method_by_name<T>(name, transform_gram<T>(M, H), transform_gram<T>(M, W));
     PeriodMatrix<T> acted = symplectic_action<T>(M, r.omega);
     T defect = std::max(max_abs<T>(Mat<T>(moved.re - acted.re)), max_abs<T>(Mat<T>(moved.im - acted.im)));

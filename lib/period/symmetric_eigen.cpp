@@ -17,7 +17,7 @@ SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::
   const T u = unit_roundoff<T>();
   // Each rotation leaves off-diagonal rounding of order u·|A| behind, so "off <= u·scale" can be
   // out of reach at some precisions: stop at a small multiple 4n·u, or once the off-diagonal
-  // mass is below sqrt(u)·scale and a sweep no longer reduces it (convergence is quadratic).
+  // mass is below 10^6·tol·scale and a sweep no longer reduces it (convergence is quadratic).
   const T tol = u * T(4 * (n + 1));
   T previous_off = -1;
   for (int sweep = 0;; ++sweep) {
@@ -28,7 +28,7 @@ SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::
         if (abs_s(T(A(p, q))) > off) off = abs_s(T(A(p, q)));
     }
     if (off == 0 || off <= tol * scale) break;
-    if (previous_off >= 0 && off >= previous_off && off <= sqrt_s(u) * scale) break;
+    if (previous_off >= 0 && off >= previous_off && off <= T(1000000) * tol * scale) break;
     previous_off = off;
     if (sweep >= 100) throw Error(ErrorCode::numerical_failure, "Jacobi eigensolver did not converge");
     for (Eigen::Index p = 0; p < n; ++p)

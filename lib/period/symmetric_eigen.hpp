@@ -15,7 +15,7 @@ struct SymmetricEigen {
 
 /// A = V diag(values) Vᵀ for the symmetric part of A (n×n). Sweeps until every off-diagonal
 /// entry is at most 4(n+1)·u times the largest diagonal entry (u = unit roundoff of T), or until
-/// a sweep stops reducing an off-diagonal part already below sqrt(u) times it; throws
+/// a sweep stops reducing an off-diagonal part already below 10^6 times that; throws
 /// Error(numerical_failure) after 100 sweeps.
 template <class T>
 SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& A);

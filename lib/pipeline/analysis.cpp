@@ -1,6 +1,7 @@
 #include "pipeline/analysis.hpp"
 
 #include "pipeline/precision_analysis.hpp"
+#include "pipeline/real_basis.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -458,10 +459,27 @@ JsonValue period_json(const Surface& s, int index, const AnalysisOptions& option
     return j;
   }
   SymplecticBasis basis;
+  // K of the real structure of a double (zero for the genus-0 adapted basis): Re Ω = K/2.
+  IntRowMatrix real_structure;
+  if (d) real_structure.assign(doubled.double_genus, std::vector<std::int64_t>(doubled.double_genus, 0));
   if (!options.user_cycles.empty()) {
     if (d) throw Error(ErrorCode::usage, "--cycles is supported on closed surfaces only", "component " + std::to_string(index));
     basis = symplectic_basis_from_walks(s.complex, walks_from_vertex_lists(s, options.user_cycles));
-    if (!basis.canonical) notes.push_back("the given cycles are not a canonical symplectic basis: see intersection_matrix");
+    if (!basis.canonical) {
+      // Ω is defined for a canonical basis only; say what the given basis is instead.
+      std::string c;
+      for (const auto& row : basis.intersection) {
+        c += c.empty() ? "[" : ", ";
+        c += "[";
+        for (size_t k = 0; k < row.size(); ++k) c += (k ? " " : "") + std::to_string(row[k]);
+        c += "]";
+      }
+      throw Error(ErrorCode::bad_cycles,
+                  "the cycles are a basis of H1 but not a canonical symplectic basis: their intersection matrix is " +
+                      c + "], not J; order and combine them so that a_i.b_j = delta_ij and a.a = b.b = 0 "
+                      "(`periodmatrix topology --cycles FILE` reports it too)",
+                  "--cycles");
+    }
   } else if (d && doubled.input_genus == 0) {
     std::vector<Walk> walks;
     for (const auto& w : adapted_cycles_genus0(doubled)) {
@@ -471,12 +489,23 @@ JsonValue period_json(const Surface& s, int index, const AnalysisOptions& option
     }
     basis = symplectic_basis_from_walks(work.complex, walks);
     notes.push_back("basis adapted to the mirror involution (a_i = boundary loops, b_i = mirror-symmetric arcs): Re Omega = 0 in exact arithmetic");
+  } else if (d) {
+    RealSymplecticBasis rb = involution_adapted_basis(doubled, edge_lengths(work),
+                                                      std::min(options.root_vertex, work.complex.num_vertices - 1));
+    basis = rb.basis;
+    real_structure = rb.K;
+    notes.push_back("basis adapted to the mirror involution (iota a_i = a_i, iota b_i = -b_i + sum_l K_il a_l): "
+                    "Re Omega = K/2 (proofs/real-curves.md)");
   } else {
     BasisOptions bo;
     bo.root_vertex = std::min(options.root_vertex, work.complex.num_vertices - 1);
     basis = compute_symplectic_basis(work.complex, edge_lengths(work), bo);
   }
   double topo_seconds = seconds_since(t0);
+  if (d) {
+    j.set("real_structure_K", int_matrix_json(real_structure));
+    j.set("real_structure_K_rank_mod2", num(rank_mod2(real_structure)));
+  }
   j.set("cycles", cycles_json(work, basis, d));
   j.set("intersection_matrix", int_matrix_json(basis.intersection));
   if (dump) {
@@ -513,12 +542,15 @@ JsonValue period_json(const Surface& s, int index, const AnalysisOptions& option
     }
   }
   if (d) {
-    // Re Ω of the double: 0 for the adapted genus-0 basis; otherwise K/2 with K integral (report).
+    // Re Ω of the double in the involution-adapted basis is K/2 exactly (0 for genus-0 inputs):
+    // report max |Re Ω − K/2| of the default method as the discrete defect.
     const JsonValue& re = j.at("period_matrix").at("re");
     double m = 0;
-    for (const auto& row : re.as_array())
-      for (const auto& x : row.as_array()) m = std::max(m, std::fabs(std::stod(x.as_string())));
-    j.set("max_abs_re", str(to_decimal(m, 3)));
+    const auto& rows = re.as_array();
+    for (size_t i = 0; i < rows.size(); ++i)
+      for (size_t k = 0; k < rows[i].as_array().size(); ++k)
+        m = std::max(m, std::fabs(std::stod(rows[i].as_array()[k].as_string()) - 0.5 * real_structure[i][k]));
+    j.set("max_abs_re_minus_half_K", str(to_decimal(m, 3)));
   }
   j.set("notes", strings_json(notes));
   return j;

@@ -1,8 +1,8 @@
 # --cycles FILE. (1) The cycles of a previous run, fed back, give bit for bit the same Omega (same
 # walks, same cochains, same solves). (2) a_1 -> a_1 + b_1 (a symplectic change of basis M) gives
 # M.Omega = Omega (I + E_11 Omega)^-1, computed independently here. (3) A basis with a_1 and b_1
-# exchanged is not canonical (intersection matrix != J) but is a basis of H_1: it is accepted and
-# its intersection matrix reported. (4) Walks that are not closed / not a basis are bad_cycles.
+# exchanged is not canonical (intersection matrix != J) but is a basis of H_1: `topology` reports
+# its intersection matrix and `period` refuses it with bad_cycles, naming that matrix. (4) Walks that are not closed / not a basis are bad_cycles.
 CLI_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$CLI_DIR/common.bash"
 
@@ -58,18 +58,10 @@ assert c["intersection_matrix"] == [[J[perm[i]][perm[k]] for k in range(2 * g)] 
 PY
 fi
 run swap period "$WORK/g2.off" --json --quiet --cycles "$WORK/swapped.txt"
-if expect_status swap 0; then
-  pycheck "a_1 <-> b_1: accepted, intersection matrix P J P^T reported, note says not canonical" "$WORK/swap.out" <<'PY'
-import json, sys
-c = json.load(open(sys.argv[1]))["components"][0]
-g = 2
-J = [[(1 if k == i + g else -1 if i == k + g else 0) for k in range(2 * g)] for i in range(2 * g)]
-perm = [g, 1, 0, 3]  # new cycle i = old cycle perm[i]
-want = [[J[perm[i]][perm[k]] for k in range(2 * g)] for i in range(2 * g)]
-assert c["intersection_matrix"] == want, (c["intersection_matrix"], want)
-assert any("not a canonical symplectic basis" in n for n in c["notes"]), c["notes"]
-assert len(c["period_matrix"]["re"]) == g
-PY
+if expect_status swap "$(code_of bad_cycles)"; then
+  grep -q "not a canonical symplectic basis" "$WORK/swap.err" && grep -q "\[0 0 -1 0\]" "$WORK/swap.err" \
+    && pass "a_1 <-> b_1: period refuses it with bad_cycles and prints its intersection matrix" \
+    || fail "a_1 <-> b_1: message should name the intersection matrix: $(head -c 400 "$WORK/swap.err")"
 fi
 
 # not a basis: a_1 twice (det C = 0); not closed: a walk whose vertices are not joined by edges
