@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "topology/detail.hpp"
 #include "topology/generators.hpp"
 #include "topology/walk.hpp"
 
@@ -12,16 +13,8 @@ namespace pm {
 
 namespace {
 
-std::int64_t checked_mul64(std::int64_t a, std::int64_t b) {
-  std::int64_t out;
-  if (__builtin_mul_overflow(a, b, &out)) throw Error(ErrorCode::internal, "int64 overflow in the real basis reduction");
-  return out;
-}
-std::int64_t checked_add64(std::int64_t a, std::int64_t b) {
-  std::int64_t out;
-  if (__builtin_add_overflow(a, b, &out)) throw Error(ErrorCode::internal, "int64 overflow in the real basis reduction");
-  return out;
-}
+std::int64_t checked_mul64(std::int64_t a, std::int64_t b) { return detail::mul_or_throw(a, b, "the real basis reduction"); }
+std::int64_t checked_add64(std::int64_t a, std::int64_t b) { return detail::add_or_throw(a, b, "the real basis reduction"); }
 
 IntRowMatrix zeros(int rows, int cols) { return IntRowMatrix(rows, std::vector<std::int64_t>(cols, 0)); }
 

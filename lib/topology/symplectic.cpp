@@ -12,16 +12,8 @@ namespace pm {
 
 namespace {
 
-std::int64_t add_checked(std::int64_t a, std::int64_t b) {
-  std::int64_t r;
-  if (__builtin_add_overflow(a, b, &r)) throw Error(ErrorCode::internal, "int64 overflow in symplectic reduction");
-  return r;
-}
-std::int64_t mul_checked(std::int64_t a, std::int64_t b) {
-  std::int64_t r;
-  if (__builtin_mul_overflow(a, b, &r)) throw Error(ErrorCode::internal, "int64 overflow in symplectic reduction");
-  return r;
-}
+std::int64_t add_checked(std::int64_t a, std::int64_t b) { return detail::add_or_throw(a, b, "symplectic reduction"); }
+std::int64_t mul_checked(std::int64_t a, std::int64_t b) { return detail::mul_or_throw(a, b, "symplectic reduction"); }
 
 /// Product Aᵀ B C with overflow checks (square matrices of one size).
 IntRowMatrix congruence(const IntRowMatrix& P, const IntRowMatrix& C) {

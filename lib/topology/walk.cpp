@@ -11,16 +11,8 @@ namespace pm {
 
 namespace {
 
-std::int64_t checked_add(std::int64_t a, std::int64_t b) {
-  std::int64_t r;
-  if (__builtin_add_overflow(a, b, &r)) throw Error(ErrorCode::internal, "int64 overflow in cochain arithmetic");
-  return r;
-}
-std::int64_t checked_mul(std::int64_t a, std::int64_t b) {
-  std::int64_t r;
-  if (__builtin_mul_overflow(a, b, &r)) throw Error(ErrorCode::internal, "int64 overflow in cochain arithmetic");
-  return r;
-}
+std::int64_t checked_add(std::int64_t a, std::int64_t b) { return detail::add_or_throw(a, b, "cochain arithmetic"); }
+std::int64_t checked_mul(std::int64_t a, std::int64_t b) { return detail::mul_or_throw(a, b, "cochain arithmetic"); }
 
 void require_closed_walk(const Complex& c, const Walk& w, const char* what) {
   if (!is_closed_walk(c, w)) throw Error(ErrorCode::usage, std::string(what) + ": not a closed edge walk");
