@@ -71,7 +71,19 @@ std::vector<T> squared_lengths(const Surface& surface) {
       out[e] = s;
     }
   } else if (static_cast<int>(surface.edge_sq_length_text.size()) == E) {
-    for (int e = 0; e < E; ++e) out[e] = parse_scalar<T>(surface.edge_sq_length_text[e]);
+    // Text convention of IntrinsicEdge (lib/mesh/load.hpp): "L:<decimal>" is a length, squared
+    // here at T; "<decimal>" or "p/q" the squared length; empty: the double is exact.
+    for (int e = 0; e < E; ++e) {
+      const std::string& text = surface.edge_sq_length_text[e];
+      if (text.rfind("L:", 0) == 0) {
+        const T l = parse_scalar<T>(text.substr(2));
+        out[e] = l * l;
+      } else if (text.empty() && static_cast<int>(surface.edge_sq_lengths.size()) == E) {
+        out[e] = from_double<T>(surface.edge_sq_lengths[e]);
+      } else {
+        out[e] = parse_scalar<T>(text);
+      }
+    }
   } else if (static_cast<int>(surface.edge_sq_lengths.size()) == E) {
     for (int e = 0; e < E; ++e) out[e] = from_double<T>(surface.edge_sq_lengths[e]);
   } else {

@@ -1,8 +1,9 @@
 // periodmatrix: mesh input, validation and output (library pm_mesh).
 //
-// Readers turn a file (OFF, OBJ, PLY ascii/binary, or the intrinsic format .pmi, see
-// docs/intrinsic-format.md) into a raw PolygonMesh / IntrinsicMesh that still uses the input's
-// own numbering. Validation turns a raw mesh into one pm::Surface per connected component, or
+// Readers turn a file (OFF, OBJ, PLY ascii/binary, STL ascii/binary, or the intrinsic format
+// .pmi, see docs/intrinsic-format.md) into a raw PolygonMesh / IntrinsicMesh that still uses the
+// input's own numbering (STL: facets in file order; vertices, after welding, numbered by first
+// occurrence). Validation turns a raw mesh into one pm::Surface per connected component, or
 // reports what is wrong with it. Every problem is a pm::Error naming the offending element in the
 // input's numbering (0-based vertex and face indices, also for OBJ, whose 1-based and negative
 // indices are converted).
@@ -38,9 +39,12 @@ namespace pm {
 struct LoadOptions {
   bool triangulate = false;          ///< fan-triangulate faces with more than 3 corners
   bool allow_nonorientable = false;  ///< return non-orientable surfaces (Complex::orientable = false)
+  /// STL only: weld corners whose coordinates differ by at most this much in each coordinate
+  /// (chains included; 0 = exactly equal coordinates). Rule and guarantee: proofs/mesh.md, "Welding".
+  double weld_tolerance = 0;
 };
 
-enum class MeshFormat { off, obj, ply, pmi };
+enum class MeshFormat { off, obj, ply, pmi, stl };
 
 /// A polygon soup exactly as read, in the input's numbering (0-based).
 struct PolygonMesh {
@@ -48,6 +52,7 @@ struct PolygonMesh {
   std::vector<std::array<std::string, 3>> position_text;  ///< [V] decimal text (text formats), or empty (binary PLY: the doubles are exact)
   std::vector<std::int64_t> face_start{0};                ///< [F+1] face f is face_vertices[face_start[f] .. face_start[f+1])
   std::vector<std::int64_t> face_vertices;                ///< vertex indices, unchecked
+  std::vector<std::string> notes;                         ///< what the reader or welding did (copied to every Surface)
   std::int64_t num_faces() const { return static_cast<std::int64_t>(face_start.size()) - 1; }
 };
 
@@ -82,9 +87,22 @@ PolygonMesh read_off(std::string_view data);
 PolygonMesh read_obj(std::string_view data);
 PolygonMesh read_ply(std::string_view data);
 IntrinsicMesh read_pmi(std::string_view data);
+/// STL soup: facet k has vertices 3k, 3k+1, 3k+2 (weld_vertices merges them). keep_text keeps
+/// the decimal text of ASCII coordinates (for exact input).
+PolygonMesh read_stl(std::string_view data, bool keep_text = true);
+/// Binary or ASCII STL, by content: binary unless the file starts with "solid" and is not a
+/// binary file of exactly 84 + 50 n bytes containing non-text bytes (read_stl.cpp).
+bool stl_is_binary(std::string_view data);
+/// Merges vertices with equal coordinates (tolerance 0) or within `tolerance` in each
+/// coordinate, transitively; classes are numbered by their smallest member, whose position they
+/// keep; face indices are renumbered; a note says how many were merged. O(n log n).
+/// Throws Error(usage) for a negative or non-finite tolerance, or one so large (or small) that
+/// the cell grid breaks down. proofs/mesh.md, "Welding".
+void weld_vertices(PolygonMesh& mesh, double tolerance = 0);
 
-/// Format from the extension (.off .obj .ply .pmi, any case), else from the first bytes
-/// ("ply", "PMI", "OFF"); throws Error(unsupported_format).
+/// Format from the extension (.off .obj .ply .pmi .stl, any case), else from the first bytes
+/// ("ply", "PMI", "OFF", "solid"), else binary STL when the size is 84 + 50 n with n >= 1;
+/// throws Error(unsupported_format).
 MeshFormat detect_format(const std::string& path, std::string_view data);
 /// The whole file; throws Error(io) when it cannot be read.
 std::string read_file_bytes(const std::string& path);
@@ -131,5 +149,13 @@ void write_ply(const std::string& path, const Surface& surface);   ///< embedded
 /// Intrinsic surfaces: their edges and texts as given. Embedded surfaces: each edge's squared
 /// length computed exactly from the double coordinates and written as a rational L2=p/q.
 void write_pmi(const std::string& path, const Surface& surface);
+enum class StlEncoding { binary, ascii };
+/// Embedded only. Binary: coordinates rounded to the nearest float (binary STL holds floats;
+/// Error(usage) beyond the float range); ASCII: 17 significant digits (reads back bitwise).
+/// Normals are the normalised cross products of the corners (0 for a zero-area facet).
+void write_stl(const std::string& path, const Surface& surface, StlEncoding encoding = StlEncoding::binary);
+/// By extension (any case): .off .obj .ply .pmi .stl (binary); Error(usage) otherwise, or for an
+/// intrinsic surface in anything but .pmi.
+void write_mesh(const std::string& path, const Surface& surface);
 
 }  // namespace pm

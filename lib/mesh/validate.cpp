@@ -247,7 +247,7 @@ std::vector<Surface> run(const PolygonMesh& m, const LoadOptions& options, Probl
   if (!build || problems.any()) return {};
 
   // ---- build: reorient, glue, split into components
-  std::vector<std::string> file_notes;
+  std::vector<std::string> file_notes = m.notes;
   if (triangulated)
     file_notes.push_back("triangulated " + std::to_string(triangulated) + " non-triangular faces by fans from their first corner");
   if (!dropped.empty())

@@ -27,6 +27,12 @@ huge_count.ply|count_too_large|element vertex
 bad_triangle.pmi|degenerate_face|face 0
 unchained.pmi|bad_token|face 0
 invalid_length.pmi|invalid_length|edge 1
+stl_bad_size.stl|bad_token|byte 184
+stl_huge_count.stl|count_too_large|header
+stl_truncated.stl|truncated_file|facet 1
+stl_quad_facet.stl|non_triangular_face|facet 1
+stl_bad_token.stl|bad_token|line 4
+stl_nan.stl|non_finite_coordinate|facet 0
 '
 seen=0
 while IFS='|' read -r file name element; do

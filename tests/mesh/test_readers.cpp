@@ -232,6 +232,9 @@ TEST_CASE("format detection") {
   CHECK(detect_format("x.pmi", "") == MeshFormat::pmi);
   CHECK(detect_format("x.obj", "") == MeshFormat::obj);
   CHECK(detect_format("noext", "ply\nformat") == MeshFormat::ply);
-  expect_error([] { detect_format("x.stl", "solid"); }, ErrorCode::unsupported_format);
+  CHECK(detect_format("x.STL", "") == MeshFormat::stl);
+  CHECK(detect_format("noext", "solid x\nendsolid x\n") == MeshFormat::stl);
+  CHECK(detect_format("x.xyz", "solid") == MeshFormat::stl);  // by content
+  expect_error([] { detect_format("x.xyz", "hello"); }, ErrorCode::unsupported_format);
   expect_error([] { load_surfaces("/nonexistent/dir/file.off"); }, ErrorCode::io);
 }

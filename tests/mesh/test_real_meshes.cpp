@@ -1,4 +1,4 @@
-// Real meshes from /work/shared/meshes (skipped when absent): V, F after dropping unreferenced
+// Real meshes from /work/shared/meshes (a doctest skip when absent): V, F after dropping unreferenced
 // vertices, and chi = 2 - 2g - b as listed in MANIFEST.md; the dirty dragon is rejected.
 #include <chrono>
 #include <regex>
@@ -52,11 +52,8 @@ long long count_in_notes(const std::vector<std::string>& notes, const std::strin
 
 }  // namespace
 
-TEST_CASE("real meshes match MANIFEST.md") {
-  if (!std::filesystem::exists(kMeshes + "/MANIFEST.md")) {
-    MESSAGE("skipped: " << kMeshes << " is absent");
-    return;
-  }
+// Without ../shared the test case is skipped (doctest reports it as skipped; ctest does not list it).
+TEST_CASE("real meshes match MANIFEST.md" * doctest::skip(!std::filesystem::exists(kMeshes + "/MANIFEST.md"))) {
   auto rows = manifest();
   CHECK(rows.size() >= 10);
   for (const Row& r : rows) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../fuzz/mesh_invariants.hpp"
 #include "mesh_test_util.hpp"
 
 using namespace pm;
@@ -43,6 +44,12 @@ TEST_CASE("broken corpus: each file fails with its own code and names the elemen
       {"bad_triangle.pmi", ErrorCode::degenerate_face, "face 0"},
       {"unchained.pmi", ErrorCode::bad_token, "face 0"},
       {"invalid_length.pmi", ErrorCode::invalid_length, "edge 1"},
+      {"stl_bad_size.stl", ErrorCode::bad_token, "byte 184"},
+      {"stl_huge_count.stl", ErrorCode::count_too_large, "header"},
+      {"stl_truncated.stl", ErrorCode::truncated_file, "facet 1"},
+      {"stl_quad_facet.stl", ErrorCode::non_triangular_face, "facet 1"},
+      {"stl_bad_token.stl", ErrorCode::bad_token, "line 4"},
+      {"stl_nan.stl", ErrorCode::non_finite_coordinate, "facet 0"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.file);
@@ -56,18 +63,34 @@ TEST_CASE("broken corpus: each file fails with its own code and names the elemen
 }
 
 TEST_CASE("fuzzer regressions load or fail with a pm::Error") {
+  // The minimised libFuzzer corpus (tests/fuzz/README.md). Each file is a fuzzer input: its first
+  // byte selects the format (value % 5: OFF, OBJ, PLY, PMI, STL), as in fuzz_readers.cpp, and it is
+  // loaded with the fuzzer's two option sets. Whatever loads must satisfy the mesh invariants.
   const auto dir = std::filesystem::path(PM_TEST_DATA_DIR) / "broken" / "fuzz";
-  if (!std::filesystem::exists(dir)) return;
-  int n = 0;
+  REQUIRE(std::filesystem::is_directory(dir));
+  const MeshFormat formats[5] = {MeshFormat::off, MeshFormat::obj, MeshFormat::ply, MeshFormat::pmi, MeshFormat::stl};
+  int n = 0, loaded = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     CAPTURE(entry.path().string());
-    try {
-      load_surfaces(entry.path().string());
-    } catch (const Error&) {
+    const std::string bytes = read_file_bytes(entry.path().string());
+    if (bytes.empty()) continue;
+    for (int variant = 0; variant < 2; ++variant) {
+      LoadOptions options;
+      options.triangulate = options.allow_nonorientable = variant == 1;
+      options.weld_tolerance = variant == 1 ? 1e-3 : 0;
+      try {
+        auto surfaces = load_surfaces_from_bytes(std::string_view(bytes).substr(1),
+                                                 formats[static_cast<unsigned char>(bytes[0]) % 5], options);
+        for (const Surface& s : surfaces) CHECK(pm_fuzz::mesh_invariant_violation(s) == "");
+        ++loaded;
+      } catch (const Error& e) {
+        CHECK(e.code() != ErrorCode::internal);
+      }
     }
     ++n;
   }
-  MESSAGE(n << " fuzzer regression inputs");
+  CHECK(n >= 20);
+  CHECK(loaded > 0);  // the corpus holds valid meshes too, whose invariants were checked
 }
 
 TEST_CASE("quad faces load with triangulate, with a note") {
