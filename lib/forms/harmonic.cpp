@@ -1,11 +1,40 @@
 #include "forms/harmonic.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <chrono>
 #include <string>
+#include <type_traits>
 
 #include "core/error.hpp"
+#include "solve/compact_mpfr.hpp"
+#include "solve/double_factor.hpp"
 #include "solve/scalar.hpp"
+#include "solve/threads.hpp"
 
 namespace pm {
+
+namespace {
+template <class T>
+constexpr bool is_mpfr = std::is_same_v<T, Mpfr>;
+
+// Threads of this file's MPFR column loops (set for the duration of harmonic_projection; 1 for
+// direct calls of the kernels from elsewhere unless PM_THREADS says otherwise).
+thread_local int harmonic_thread_count = 0;
+int harmonic_threads() {
+  if (harmonic_thread_count > 0) return harmonic_thread_count;
+  return resolved_threads(SolverOptions{});
+}
+struct HarmonicThreadScope {
+  int previous;
+  explicit HarmonicThreadScope(int n) : previous(harmonic_thread_count) { harmonic_thread_count = n; }
+  ~HarmonicThreadScope() { harmonic_thread_count = previous; }
+};
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
 
 template <class T>
 WeightedLaplacian<T> make_laplacian(const Complex& complex, const Geometry<T>& geometry,
@@ -40,6 +69,24 @@ template <class T>
 DenseMatrixT<T> weighted_divergence(const Complex& complex, const std::vector<T>& weights,
                                     const DenseMatrixT<T>& forms) {
   DenseMatrixT<T> d = DenseMatrixT<T>::Zero(complex.num_vertices, forms.cols());
+  if constexpr (is_mpfr<T>) {
+    // Raw MPFR in place, one scratch number per column; columns in parallel (each column's sums
+    // run in edge order on one thread: the bits do not depend on the thread count).
+    const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
+    parallel_for(static_cast<int>(forms.cols()), harmonic_threads(), [&](int k) {
+      mpfr_t t;
+      mpfr_init2(t, prec);
+      for (int e = 0; e < complex.num_edges(); ++e) {
+        const int u = complex.edge_tail(e), v = complex.edge_head(e);
+        if (u == v) continue;
+        mpfr_mul(t, weights[e].backend().data(), forms(e, k).backend().data(), MPFR_RNDN);
+        mpfr_add(d(v, k).backend().data(), d(v, k).backend().data(), t, MPFR_RNDN);
+        mpfr_sub(d(u, k).backend().data(), d(u, k).backend().data(), t, MPFR_RNDN);
+      }
+      mpfr_clear(t);
+    });
+    return d;
+  }
   for (int e = 0; e < complex.num_edges(); ++e) {
     int u = complex.edge_tail(e), v = complex.edge_head(e);
     if (u == v) continue;
@@ -56,61 +103,120 @@ template <class T>
 DenseMatrixT<T> energy_matrix(const std::vector<T>& weights, const DenseMatrixT<T>& forms) {
   const Eigen::Index K = forms.cols();
   DenseMatrixT<T> H = DenseMatrixT<T>::Zero(K, K);
-  for (Eigen::Index e = 0; e < forms.rows(); ++e)
-    for (Eigen::Index k = 0; k < K; ++k) {
-      T wk = weights[e] * forms(e, k);
-      for (Eigen::Index l = k; l < K; ++l) H(k, l) += wk * forms(e, l);
-    }
+  if constexpr (is_mpfr<T>) {
+    // Row k of H on one thread: t = w_e h_k(e), H_kl += t h_l(e) (fma), e in order.
+    const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
+    parallel_for(static_cast<int>(K), harmonic_threads(), [&](int k) {
+      mpfr_t t;
+      mpfr_init2(t, prec);
+      for (Eigen::Index e = 0; e < forms.rows(); ++e) {
+        mpfr_mul(t, weights[e].backend().data(), forms(e, k).backend().data(), MPFR_RNDN);
+        for (Eigen::Index l = k; l < K; ++l)
+          mpfr_fma(H(k, l).backend().data(), t, forms(e, l).backend().data(), H(k, l).backend().data(), MPFR_RNDN);
+      }
+      mpfr_clear(t);
+    });
+  } else {
+    for (Eigen::Index e = 0; e < forms.rows(); ++e)
+      for (Eigen::Index k = 0; k < K; ++k) {
+        T wk = weights[e] * forms(e, k);
+        for (Eigen::Index l = k; l < K; ++l) H(k, l) += wk * forms(e, l);
+      }
+  }
   for (Eigen::Index k = 0; k < K; ++k)
     for (Eigen::Index l = 0; l < k; ++l) H(k, l) = H(l, k);
   return H;
 }
 
-// Power iteration for λmax of the pinned Laplacian and inverse iteration (with the factor) for
-// λmin; deterministic start vectors. Rayleigh quotients are lower/upper estimates respectively.
+// The Lanczos estimates of the extreme eigenvalues of the pinned Laplacian A, in double (a
+// diagnostic: double accuracy is ample). λmax: `steps` Lanczos steps with A (products only); the
+// largest Ritz value is a lower estimate. λmin: `solves` Lanczos steps with A⁻¹ through the double
+// factor (one solve each); 1/(largest Ritz value of A⁻¹) is an upper estimate. Deterministic start
+// vectors, full reorthogonalisation (the bases are a few vectors).
+namespace {
+
+using VecD = Eigen::VectorXd;
+
+double largest_ritz_value(const std::function<void(const VecD&, VecD&)>& apply, VecD q, int steps,
+                          int pinned) {
+  const Eigen::Index n = q.size();
+  q(pinned) = 0;
+  double nq = q.norm();
+  if (!(nq > 0) || steps < 1) return 0;
+  q /= nq;
+  std::vector<VecD> basis{q};
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(steps, steps);
+  int k = 0;
+  VecD w(n);
+  for (; k < steps; ++k) {
+    apply(basis[k], w);
+    w(pinned) = 0;
+    T(k, k) = basis[k].dot(w);
+    for (int pass = 0; pass < 2; ++pass)
+      for (const VecD& b : basis) w -= b.dot(w) * b;
+    const double beta = w.norm();
+    if (k + 1 == steps || !(beta > 1e-14 * std::abs(T(k, k)))) {
+      ++k;
+      break;
+    }
+    T(k, k + 1) = T(k + 1, k) = beta;
+    basis.push_back(w / beta);
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(T.topLeftCorner(k, k), Eigen::EigenvaluesOnly);
+  return es.eigenvalues().maxCoeff();
+}
+
+}  // namespace
+
 template <class T>
-static void estimate_condition(const WeightedLaplacian<T>& L, SpdSolver<T>& solver, int iters,
-                               HarmonicForms<T>& out) {
+static void estimate_condition(const WeightedLaplacian<T>& L, SpdSolver<T>& solver,
+                               const HarmonicOptions& options, HarmonicForms<T>& out) {
   const int n = L.num_vertices;
   if (n < 2) return;
-  auto normalize = [&](DenseMatrixT<T>& x) {
-    x(L.pinned, 0) = 0;
-    T s = 0;
-    for (int i = 0; i < n; ++i) s += x(i, 0) * x(i, 0);
-    s = sqrt_s(s);
-    if (s > 0) x /= s;
+  std::vector<double> w(L.weights.size());
+  for (std::size_t e = 0; e < w.size(); ++e) w[e] = to_double(L.weights[e]);
+  auto apply_L = [&](const VecD& x, VecD& y) {
+    y.setZero(n);
+    for (std::size_t e = 0; e < L.edges.size(); ++e) {
+      const int u = L.edges[e][0], v = L.edges[e][1];
+      const double flow = w[e] * (x(u) - x(v));
+      y(u) += flow;
+      y(v) -= flow;
+    }
   };
-  auto dot = [&](const DenseMatrixT<T>& a, const DenseMatrixT<T>& b) {
-    T s = 0;
-    for (int i = 0; i < n; ++i)
-      if (i != L.pinned) s += a(i, 0) * b(i, 0);
-    return s;
-  };
-  DenseMatrixT<T> x(n, 1);
-  for (int i = 0; i < n; ++i) x(i, 0) = T((i * 7919) % 1009 + 1) / 1009 - T(1) / 2;
-  normalize(x);
-  T lmax = 0;
-  for (int it = 0; it < iters; ++it) {
-    DenseMatrixT<T> y = L.apply(x);
-    y(L.pinned, 0) = 0;
-    lmax = dot(x, y);
-    x = y;
-    normalize(x);
+  VecD x0(n), z0(n);
+  for (int i = 0; i < n; ++i) x0(i) = double((i * 7919) % 1009 + 1) / 1009 - 0.5;
+  for (int i = 0; i < n; ++i) z0(i) = 1 + double(i % 13) / 100;
+  const double lmax = largest_ritz_value(apply_L, x0, options.condition_iterations, L.pinned);
+  double lmin = 0;
+  if (const DoubleLaplacianFactor* f = solver.double_factor()) {
+    auto apply_inverse = [&](const VecD& x, VecD& y) {
+      y = x;
+      f->solve(y);
+    };
+    const double theta = largest_ritz_value(apply_inverse, z0, options.condition_solves, L.pinned);
+    if (theta > 0) lmin = 1 / theta;
+  } else {
+    // A factorization over T only: inverse iteration with its solves (small meshes).
+    DenseMatrixT<T> z(n, 1);
+    for (int i = 0; i < n; ++i) z(i, 0) = T(z0(i));
+    z(L.pinned, 0) = 0;
+    for (int it = 0; it < options.condition_solves; ++it) {
+      T s = 0;
+      for (int i = 0; i < n; ++i) s += z(i, 0) * z(i, 0);
+      z /= sqrt_s(s);
+      DenseMatrixT<T> y = solver.solve(z);
+      T q = 0;
+      for (int i = 0; i < n; ++i)
+        if (i != L.pinned) q += z(i, 0) * y(i, 0);
+      if (q > 0) lmin = to_double(T(T(1) / q));
+      z = y;
+      z(L.pinned, 0) = 0;
+    }
   }
-  DenseMatrixT<T> z(n, 1);
-  for (int i = 0; i < n; ++i) z(i, 0) = T(1) + T(i % 13) / 100;
-  normalize(z);
-  T lmin = 0;
-  for (int it = 0; it < iters; ++it) {
-    DenseMatrixT<T> y = solver.solve(z);
-    T q = dot(z, y);  // ≈ 1/λmin
-    if (q > 0) lmin = T(1) / q;
-    z = y;
-    normalize(z);
-  }
-  out.lambda_max = to_double(lmax);
-  out.lambda_min = to_double(lmin);
-  out.condition_estimate = out.lambda_min > 0 ? out.lambda_max / out.lambda_min : 0;
+  out.lambda_max = lmax;
+  out.lambda_min = lmin;
+  out.condition_estimate = lmin > 0 ? lmax / lmin : 0;
 }
 
 template <class T>
@@ -120,6 +226,7 @@ HarmonicForms<T> harmonic_projection(const Complex& complex, const Geometry<T>& 
   const int E = complex.num_edges(), V = complex.num_vertices;
   HarmonicForms<T> out;
   DenseMatrixT<T> omega = cochains_to_matrix<T>(cochains, E);
+  HarmonicThreadScope thread_scope(resolved_threads(options.solver));
   const Eigen::Index K = omega.cols();
   out.residual.assign(K, T(0));
   if (K == 0 || V == 0) {
@@ -128,40 +235,90 @@ HarmonicForms<T> harmonic_projection(const Complex& complex, const Geometry<T>& 
     return out;
   }
   WeightedLaplacian<T> L = make_laplacian(complex, geometry, 0);
+  auto stage = [&](const char* name, Clock::time_point t0) {
+    const double s = seconds_since(t0);
+    if (options.progress) options.progress(name, s);
+    return s;
+  };
+  auto t0 = Clock::now();
   auto solver = make_spd_solver<T>(options.solver, V);
   solver->factor(L);
+  stage("factor", t0);
+  t0 = Clock::now();
   DenseMatrixT<T> rhs = -weighted_divergence<T>(complex, geometry.weight, omega);
   out.potentials = solver->solve(rhs);
-  out.forms = omega;
-  for (int e = 0; e < E; ++e) {
-    int u = complex.edge_tail(e), v = complex.edge_head(e);
+  stage("solves", t0);
+  out.forms = std::move(omega);
+  if constexpr (is_mpfr<T>) {
+    // h_k = ω_k + δ0 f_k and its harmonicity residual, column by column in raw MPFR (compact
+    // per-column scratch instead of V×K matrices of Boost numbers).
+    const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
+    parallel_for(static_cast<int>(K), harmonic_threads(), [&](int k) {
+      mpfr_t t;
+      mpfr_init2(t, prec);
+      for (int e = 0; e < E; ++e) {
+        const int u = complex.edge_tail(e), v = complex.edge_head(e);
+        mpfr_ptr h = out.forms(e, k).backend().data();
+        mpfr_sub(t, out.potentials(v, k).backend().data(), out.potentials(u, k).backend().data(), MPFR_RNDN);
+        mpfr_add(h, h, t, MPFR_RNDN);
+      }
+      CompactMpfrArray div(V, prec), scale(V, prec);
+      for (int e = 0; e < E; ++e) {
+        const int u = complex.edge_tail(e), v = complex.edge_head(e);
+        if (u == v) continue;
+        mpfr_mul(t, geometry.weight[e].backend().data(), out.forms(e, k).backend().data(), MPFR_RNDN);
+        mpfr_add(div.ptr(v), div.ptr(v), t, MPFR_RNDN);
+        mpfr_sub(div.ptr(u), div.ptr(u), t, MPFR_RNDN);
+        mpfr_abs(t, t, MPFR_RNDN);
+        mpfr_add(scale.ptr(u), scale.ptr(u), t, MPFR_RNDN);
+        mpfr_add(scale.ptr(v), scale.ptr(v), t, MPFR_RNDN);
+      }
+      int num = 0, den = 0;
+      for (int u = 1; u < V; ++u) {
+        if (mpfr_cmpabs(div.ptr(u), div.ptr(num)) > 0) num = u;
+        if (mpfr_cmp(scale.ptr(u), scale.ptr(den)) > 0) den = u;
+      }
+      T n = div.get(num), d = scale.get(den);
+      n = abs_s(n);
+      out.residual[k] = d > 0 ? T(n / d) : n;
+      mpfr_clear(t);
+    });
     for (Eigen::Index k = 0; k < K; ++k)
-      out.forms(e, k) += out.potentials(v, k) - out.potentials(u, k);
-  }
-  // Harmonicity residual relative to the size of the terms that cancel at each vertex.
-  DenseMatrixT<T> div = weighted_divergence<T>(complex, geometry.weight, out.forms);
-  DenseMatrixT<T> scale = DenseMatrixT<T>::Zero(V, K);
-  for (int e = 0; e < E; ++e) {
-    int u = complex.edge_tail(e), v = complex.edge_head(e);
-    if (u == v) continue;
+      if (out.residual[k] > out.max_residual) out.max_residual = out.residual[k];
+  } else {
+    for (int e = 0; e < E; ++e) {
+      int u = complex.edge_tail(e), v = complex.edge_head(e);
+      for (Eigen::Index k = 0; k < K; ++k)
+        out.forms(e, k) += out.potentials(v, k) - out.potentials(u, k);
+    }
+    // Harmonicity residual relative to the size of the terms that cancel at each vertex.
+    DenseMatrixT<T> div = weighted_divergence<T>(complex, geometry.weight, out.forms);
+    DenseMatrixT<T> scale = DenseMatrixT<T>::Zero(V, K);
+    for (int e = 0; e < E; ++e) {
+      int u = complex.edge_tail(e), v = complex.edge_head(e);
+      if (u == v) continue;
+      for (Eigen::Index k = 0; k < K; ++k) {
+        T t = abs_s(T(geometry.weight[e] * out.forms(e, k)));
+        scale(u, k) += t;
+        scale(v, k) += t;
+      }
+    }
     for (Eigen::Index k = 0; k < K; ++k) {
-      T t = abs_s(T(geometry.weight[e] * out.forms(e, k)));
-      scale(u, k) += t;
-      scale(v, k) += t;
+      T num = 0, den = 0;
+      for (int u = 0; u < V; ++u) {
+        if (abs_s(T(div(u, k))) > num) num = abs_s(T(div(u, k)));
+        if (scale(u, k) > den) den = scale(u, k);
+      }
+      out.residual[k] = den > 0 ? num / den : num;
+      if (out.residual[k] > out.max_residual) out.max_residual = out.residual[k];
     }
-  }
-  for (Eigen::Index k = 0; k < K; ++k) {
-    T num = 0, den = 0;
-    for (int u = 0; u < V; ++u) {
-      if (abs_s(T(div(u, k))) > num) num = abs_s(T(div(u, k)));
-      if (scale(u, k) > den) den = scale(u, k);
-    }
-    out.residual[k] = den > 0 ? num / den : num;
-    if (out.residual[k] > out.max_residual) out.max_residual = out.residual[k];
   }
   out.solve = solver->report();  // before the condition estimate's extra solves
-  if (options.estimate_condition)
-    estimate_condition(L, *solver, options.condition_iterations, out);
+  if (options.estimate_condition) {
+    t0 = Clock::now();
+    estimate_condition(L, *solver, options, out);
+    out.condition_seconds = stage("condition", t0);
+  }
   return out;
 }
 

@@ -3,6 +3,8 @@
 #pragma once
 #include <Eigen/Dense>
 #include <cstdint>
+#include <functional>
+#include <string_view>
 #include <vector>
 
 #include "core/complex.hpp"
@@ -39,8 +41,14 @@ DenseMatrixT<T> energy_matrix(const std::vector<T>& weights, const DenseMatrixT<
 
 struct HarmonicOptions {
   SolverOptions solver;
-  bool estimate_condition = true;  ///< power / inverse iteration estimate of cond(L pinned)
-  int condition_iterations = 12;   ///< iterations of each (inverse ones cost one solve each)
+  /// Lanczos estimate of λmax, λmin and cond(L pinned), in double on the solver's double factor
+  /// (a direct factorization over T has none: then inverse iteration with T solves).
+  bool estimate_condition = true;
+  int condition_iterations = 12;  ///< Lanczos steps for λmax (one product with L each)
+  int condition_solves = 4;       ///< Lanczos steps on L⁻¹ for λmin (one double solve each)
+  /// Called at the end of each numeric stage ("factor", "solves", "condition") with the seconds
+  /// that stage took; empty: silent.
+  std::function<void(std::string_view stage, double seconds)> progress;
 };
 
 template <class T>
@@ -52,6 +60,7 @@ struct HarmonicForms {
   SolveReport solve;
   double lambda_max = 0, lambda_min = 0;  ///< estimates for the pinned Laplacian (0 if not run)
   double condition_estimate = 0;          ///< lambda_max / lambda_min (0 if not run)
+  double condition_seconds = 0;           ///< what the estimate cost
 };
 
 /// Solves L f_k = −δ0ᵀ W ω_k (vertex 0 pinned) with ONE factorization for all K right-hand

@@ -1,8 +1,88 @@
 #include "forms/star_wedge.hpp"
 
+#include <type_traits>
+#include <vector>
+
 #include "solve/scalar.hpp"
+#include "solve/threads.hpp"
 
 namespace pm {
+
+namespace {
+
+/// S for Mpfr in raw MPFR: faces in kFaceBlocks fixed blocks (at most), each block's K×K partial
+/// summed face by face on one thread, the partials then added in block order: the bits do not
+/// depend on the thread count. Per face: Gv = M vals (M = denom·G), S_kl += (vals_kᵀ Gv_l) / denom.
+constexpr int kFaceBlocks = 64;
+
+Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> star_wedge_matrix_mpfr(
+    const Complex& complex, const Geometry<Mpfr>& geometry,
+    const Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic>& forms, StarWedgeForm which) {
+  const int K = static_cast<int>(forms.cols()), F = complex.num_faces();
+  const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
+  const int blocks = std::max(1, std::min(kFaceBlocks, F));
+  const bool corrected = which == StarWedgeForm::corrected;
+  std::vector<std::vector<Mpfr>> partial(blocks, std::vector<Mpfr>(static_cast<size_t>(K) * K, Mpfr(0)));
+  parallel_for(blocks, resolved_threads(SolverOptions{}), [&](int b) {
+    const int f0 = static_cast<int>(static_cast<long long>(F) * b / blocks);
+    const int f1 = static_cast<int>(static_cast<long long>(F) * (b + 1) / blocks);
+    std::vector<Mpfr>& S = partial[b];
+    std::vector<Mpfr> vals(3 * static_cast<size_t>(K)), gv(3 * static_cast<size_t>(K));
+    Mpfr M[3][3], t, inv;
+    for (int f = f0; f < f1; ++f) {
+      const Mpfr* l[3];
+      for (int i = 0; i < 3; ++i) {
+        const int h = 3 * f + i, e = complex.he_edge[h];
+        l[i] = &geometry.sq_length[e];
+        for (int k = 0; k < K; ++k) {
+          mpfr_ptr v = vals[3 * k + i].backend().data();
+          mpfr_set(v, forms(e, k).backend().data(), MPFR_RNDN);
+          if (complex.sign(h) < 0) mpfr_neg(v, v, MPFR_RNDN);
+        }
+      }
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          mpfr_ptr m = M[i][j].backend().data();
+          if (i == j) {
+            mpfr_mul_si(m, l[i]->backend().data(), corrected ? 2 : -4, MPFR_RNDN);
+          } else {
+            const int k = 3 - i - j;
+            mpfr_add(m, l[i]->backend().data(), l[j]->backend().data(), MPFR_RNDN);
+            mpfr_sub(m, m, l[k]->backend().data(), MPFR_RNDN);
+          }
+        }
+      mpfr_mul_si(inv.backend().data(), geometry.area[f].backend().data(), corrected ? 8 : 24, MPFR_RNDN);
+      mpfr_ui_div(inv.backend().data(), 1, inv.backend().data(), MPFR_RNDN);
+      for (int k = 0; k < K; ++k)
+        for (int i = 0; i < 3; ++i) {
+          mpfr_ptr g = gv[3 * k + i].backend().data();
+          mpfr_mul(g, M[i][0].backend().data(), vals[3 * k].backend().data(), MPFR_RNDN);
+          mpfr_fma(g, M[i][1].backend().data(), vals[3 * k + 1].backend().data(), g, MPFR_RNDN);
+          mpfr_fma(g, M[i][2].backend().data(), vals[3 * k + 2].backend().data(), g, MPFR_RNDN);
+        }
+      for (int k = 0; k < K; ++k)
+        for (int m = k; m < K; ++m) {
+          mpfr_ptr tp = t.backend().data();
+          mpfr_mul(tp, vals[3 * k].backend().data(), gv[3 * m].backend().data(), MPFR_RNDN);
+          mpfr_fma(tp, vals[3 * k + 1].backend().data(), gv[3 * m + 1].backend().data(), tp, MPFR_RNDN);
+          mpfr_fma(tp, vals[3 * k + 2].backend().data(), gv[3 * m + 2].backend().data(), tp, MPFR_RNDN);
+          mpfr_ptr sk = S[static_cast<size_t>(k) * K + m].backend().data();
+          mpfr_fma(sk, tp, inv.backend().data(), sk, MPFR_RNDN);
+        }
+    }
+    (void)prec;
+  });
+  Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> out =
+      Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic>::Zero(K, K);
+  for (int b = 0; b < blocks; ++b)
+    for (int k = 0; k < K; ++k)
+      for (int m = k; m < K; ++m) out(k, m) += partial[b][static_cast<size_t>(k) * K + m];
+  for (int k = 0; k < K; ++k)
+    for (int m = 0; m < k; ++m) out(k, m) = out(m, k);
+  return out;
+}
+
+}  // namespace
 
 template <class T>
 std::array<std::array<T, 3>, 3> star_wedge_form(const T& l0sq, const T& l1sq, const T& l2sq,
@@ -28,6 +108,7 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> star_wedge_matrix(
     const Complex& complex, const Geometry<T>& geometry,
     const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& forms, StarWedgeForm which) {
   using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+  if constexpr (std::is_same_v<T, Mpfr>) return star_wedge_matrix_mpfr(complex, geometry, forms, which);
   const Eigen::Index K = forms.cols();
   Mat S = Mat::Zero(K, K);
   Mat vals(3, K);

@@ -1,8 +1,69 @@
 #include "forms/wedge.hpp"
 
+#include <type_traits>
+#include <vector>
+
 #include "solve/scalar.hpp"
+#include "solve/threads.hpp"
 
 namespace pm {
+
+namespace {
+
+/// W for Mpfr in raw MPFR: det of each face and pair by three exactly rounded ab − cd (mpfr_fmms),
+/// faces in fixed blocks reduced in block order (bits independent of the thread count), the
+/// division by 6 once at the end.
+Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> wedge_matrix_mpfr(
+    const Complex& complex, const Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic>& forms) {
+  const int K = static_cast<int>(forms.cols()), F = complex.num_faces();
+  const int blocks = std::max(1, std::min(64, F));
+  std::vector<std::vector<Mpfr>> partial(blocks, std::vector<Mpfr>(static_cast<size_t>(K) * K, Mpfr(0)));
+  parallel_for(blocks, resolved_threads(SolverOptions{}), [&](int b) {
+    const int f0 = static_cast<int>(static_cast<long long>(F) * b / blocks);
+    const int f1 = static_cast<int>(static_cast<long long>(F) * (b + 1) / blocks);
+    std::vector<Mpfr>& W = partial[b];
+    std::vector<Mpfr> vals(3 * static_cast<size_t>(K));
+    Mpfr det, t;
+    for (int f = f0; f < f1; ++f) {
+      for (int i = 0; i < 3; ++i) {
+        const int h = 3 * f + i;
+        for (int k = 0; k < K; ++k) {
+          mpfr_ptr v = vals[3 * k + i].backend().data();
+          mpfr_set(v, forms(complex.he_edge[h], k).backend().data(), MPFR_RNDN);
+          if (complex.sign(h) < 0) mpfr_neg(v, v, MPFR_RNDN);
+        }
+      }
+      for (int k = 0; k < K; ++k)
+        for (int l = k + 1; l < K; ++l) {
+          mpfr_srcptr x0 = vals[3 * k].backend().data(), x1 = vals[3 * k + 1].backend().data(),
+                      x2 = vals[3 * k + 2].backend().data();
+          mpfr_srcptr y0 = vals[3 * l].backend().data(), y1 = vals[3 * l + 1].backend().data(),
+                      y2 = vals[3 * l + 2].backend().data();
+          mpfr_ptr d = det.backend().data(), tp = t.backend().data();
+          mpfr_fmms(d, x1, y2, x2, y1, MPFR_RNDN);
+          mpfr_fmms(tp, x0, y2, x2, y0, MPFR_RNDN);
+          mpfr_sub(d, d, tp, MPFR_RNDN);
+          mpfr_fmms(tp, x0, y1, x1, y0, MPFR_RNDN);
+          mpfr_add(d, d, tp, MPFR_RNDN);
+          mpfr_ptr w = W[static_cast<size_t>(k) * K + l].backend().data();
+          mpfr_add(w, w, d, MPFR_RNDN);
+        }
+    }
+  });
+  Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> out =
+      Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic>::Zero(K, K);
+  for (int b = 0; b < blocks; ++b)
+    for (int k = 0; k < K; ++k)
+      for (int l = k + 1; l < K; ++l) out(k, l) += partial[b][static_cast<size_t>(k) * K + l];
+  for (int k = 0; k < K; ++k)
+    for (int l = k + 1; l < K; ++l) {
+      out(k, l) /= 6;
+      out(l, k) = -out(k, l);
+    }
+  return out;
+}
+
+}  // namespace
 
 template <class T>
 T wedge_on_face(const T x[3], const T y[3]) {
@@ -14,6 +75,7 @@ T wedge_on_face(const T x[3], const T y[3]) {
 template <class T>
 Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> wedge_matrix(
     const Complex& complex, const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& forms) {
+  if constexpr (std::is_same_v<T, Mpfr>) return wedge_matrix_mpfr(complex, forms);
   const Eigen::Index K = forms.cols();
   Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> W =
       Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(K, K);

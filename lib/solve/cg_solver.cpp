@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/error.hpp"
+#include "solve/cholmod_solver.hpp"
 
 namespace pm {
 
@@ -106,7 +107,7 @@ void CgSolver<T>::factor(const WeightedLaplacian<T>& L) {
   if (preconditioner_ == CgPreconditioner::double_factor) {
     factor_ = std::make_unique<DoubleLaplacianFactor>();
     if (factor_->factor(L.num_vertices, op_->edges(), op_->weights_double(), L.pinned,
-                        options_.cholmod_threshold)) {
+                        double_factor_options(options_))) {
       report_.method = std::string("cg(") + ScalarTraits<T>::name() + ", " + factor_->method() + ")";
     } else {
       factor_.reset();

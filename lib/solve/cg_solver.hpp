@@ -52,6 +52,7 @@ class CgSolver : public SpdSolver<T> {
   void factor(const WeightedLaplacian<T>& L) override;
   Matrix solve(const Matrix& b) override;
   SolveReport report() const override { return report_; }
+  const DoubleLaplacianFactor* double_factor() const override { return factor_.get(); }
 
  private:
   SolverOptions options_;

@@ -3,11 +3,7 @@
 #include <chrono>
 
 #include "core/error.hpp"
-#include "solve/direct_solver.hpp"
-
-#ifdef PM_HAVE_CHOLMOD
-#include <Eigen/CholmodSupport>
-#endif
+#include "solve/threads.hpp"
 
 namespace pm {
 
@@ -19,55 +15,61 @@ bool cholmod_available() {
 #endif
 }
 
-struct CholmodSolver::Impl {
-  Eigen::SparseMatrix<double> A;
-#ifdef PM_HAVE_CHOLMOD
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
-#endif
-  int pinned = 0, n = 0;
-};
+DoubleFactorOptions double_factor_options(const SolverOptions& options) {
+  DoubleFactorOptions o;
+  o.cholmod_threshold = options.cholmod_threshold;
+  o.blas_threads = resolved_blas_threads(options);
+  return o;
+}
 
-CholmodSolver::CholmodSolver() : impl_(new Impl) {
-  if (!cholmod_available())
+CholmodSolver::CholmodSolver(const SolverOptions& options, bool force_cholmod)
+    : options_(options), force_cholmod_(force_cholmod) {
+  if (force_cholmod && !cholmod_available())
     throw Error(ErrorCode::unsupported_precision, "this build has no CHOLMOD");
-  report_.method = "cholmod-supernodal";
+  report_.method = force_cholmod ? "cholmod-supernodal" : "";
 }
 CholmodSolver::~CholmodSolver() = default;
 
 void CholmodSolver::factor(const WeightedLaplacian<double>& L) {
   auto t0 = std::chrono::steady_clock::now();
-  impl_->A = pinned_laplacian_matrix(L);
-  impl_->pinned = L.pinned;
-  impl_->n = L.num_vertices;
-#ifdef PM_HAVE_CHOLMOD
-  if (impl_->A.rows() > 0) {
-    impl_->llt.compute(impl_->A);
-    if (impl_->llt.info() != Eigen::Success)
-      throw Error(ErrorCode::numerical_failure,
-                  "CHOLMOD factorization failed (pinned Laplacian not positive definite?)");
-  }
-#endif
+  report_ = SolveReport{};
+  op_ = std::make_unique<LaplacianOperator<double>>(L);
+  factor_ = std::make_unique<DoubleLaplacianFactor>();
+  DoubleFactorOptions o = double_factor_options(options_);
+  if (force_cholmod_) o.cholmod_threshold = 0;
+  if (!factor_->factor(L.num_vertices, op_->edges(), L.weights, L.pinned, o))
+    throw Error(ErrorCode::numerical_failure,
+                (force_cholmod_ ? std::string("CHOLMOD") : std::string("LDLT")) +
+                    " factorization failed (pinned Laplacian not positive definite?)");
+  report_.method = factor_->method();
+  if (force_cholmod_ && report_.method != "cholmod-supernodal")
+    throw Error(ErrorCode::numerical_failure,
+                "CHOLMOD factorization failed (pinned Laplacian not positive definite?)");
   report_.factor_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 CholmodSolver::Matrix CholmodSolver::solve(const Matrix& b) {
-  if (b.rows() != impl_->n) throw Error(ErrorCode::usage, "solve: wrong number of rows");
+  if (!op_) throw Error(ErrorCode::usage, "CholmodSolver::solve before factor");
+  if (b.rows() != op_->num_vertices()) throw Error(ErrorCode::usage, "solve: wrong number of rows");
   auto t0 = std::chrono::steady_clock::now();
-  Matrix rhs = drop_pinned_row<double>(b, impl_->pinned);
-  Matrix x(rhs.rows(), rhs.cols());
-#ifdef PM_HAVE_CHOLMOD
-  if (rhs.rows() > 0) {
-    x = impl_->llt.solve(rhs);
-    if (impl_->llt.info() != Eigen::Success)
-      throw Error(ErrorCode::numerical_failure, "CHOLMOD solve failed");
-    double res = max_relative_residual<double>(impl_->A, x, rhs);
+  Matrix x = b;
+  factor_->solve(x);
+  Eigen::VectorXd bc, r;
+  for (Eigen::Index c = 0; c < b.cols(); ++c) {
+    if (!x.col(c).allFinite())
+      throw Error(ErrorCode::numerical_failure, "double solve produced a non-finite value",
+                  "right-hand side " + std::to_string(c));
+    bc = b.col(c);
+    bc(op_->pinned()) = 0;
+    op_->residual(bc, x.col(c), r);
+    const double nb = bc.lpNorm<Eigen::Infinity>();
+    const double res = nb == 0 ? 0.0 : r.lpNorm<Eigen::Infinity>() / nb;
     if (res > report_.relative_residual) report_.relative_residual = res;
   }
-#endif
   report_.solve_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return insert_pinned_zero<double>(x, impl_->pinned);
+  return x;
 }
 
 }  // namespace pm

@@ -1,6 +1,12 @@
-// periodmatrix: CHOLMOD supernodal Cholesky of the pinned Laplacian (double only; available when
-// PM_HAVE_CHOLMOD is defined, i.e. SuiteSparse was found at configure time).
+// periodmatrix: the double-precision solver on DoubleLaplacianFactor: CHOLMOD supernodal Cholesky
+// of the pinned Laplacian (available when PM_HAVE_CHOLMOD is defined, i.e. SuiteSparse was found
+// at configure time), or Eigen SimplicialLDLT below the CHOLMOD threshold (the automatic double
+// solver). All right-hand sides are solved in one block call.
 #pragma once
+#include <memory>
+
+#include "solve/double_factor.hpp"
+#include "solve/residual.hpp"
 #include "solve/solver.hpp"
 
 namespace pm {
@@ -8,20 +14,27 @@ namespace pm {
 /// True when this build links CHOLMOD.
 bool cholmod_available();
 
-/// "cholmod-supernodal": Eigen::CholmodSupernodalLLT on the pinned Laplacian (METIS/AMD ordering
-/// chosen by CHOLMOD). Constructing it without CHOLMOD throws Error(unsupported_precision).
+/// force_cholmod: "cholmod-supernodal" at every size (constructing it without CHOLMOD throws
+/// Error(unsupported_precision)); else CHOLMOD above options.cholmod_threshold vertices and
+/// SimplicialLDLT below. Ordering and BLAS threads: DoubleFactorOptions from `options`.
 class CholmodSolver final : public SpdSolver<double> {
  public:
-  CholmodSolver();
+  explicit CholmodSolver(const SolverOptions& options = {}, bool force_cholmod = true);
   ~CholmodSolver() override;
   void factor(const WeightedLaplacian<double>& L) override;
   Matrix solve(const Matrix& b) override;
   SolveReport report() const override { return report_; }
+  const DoubleLaplacianFactor* double_factor() const override { return factor_.get(); }
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  SolverOptions options_;
+  bool force_cholmod_;
+  std::unique_ptr<LaplacianOperator<double>> op_;
+  std::unique_ptr<DoubleLaplacianFactor> factor_;
   SolveReport report_;
 };
+
+/// DoubleFactorOptions for a solver's options (threshold, BLAS threads).
+DoubleFactorOptions double_factor_options(const SolverOptions& options);
 
 }  // namespace pm

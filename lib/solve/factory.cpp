@@ -17,9 +17,8 @@ std::unique_ptr<SpdSolver<T>> make_spd_solver(const SolverOptions& options, int 
   switch (options.kind) {
     case SolverKind::automatic:
       if constexpr (is_double) {
-        if (n > options.cholmod_threshold && cholmod_available())
-          return std::make_unique<CholmodSolver>();
-        return std::make_unique<SimplicialLdltSolver<double>>("simplicial-ldlt");
+        (void)n;  // CHOLMOD above options.cholmod_threshold, SimplicialLDLT below
+        return std::make_unique<CholmodSolver>(options, false);
       } else {
         // Mixed-precision refinement on a double factor, CG over T on stagnation
         // (proofs/precision.md §1–§3; validated in tests/solve/test_refine.cpp).
@@ -31,7 +30,7 @@ std::unique_ptr<SpdSolver<T>> make_spd_solver(const SolverOptions& options, int 
       return std::make_unique<SimplicialLdltSolver<T>>("direct(simplicial-ldlt)");
     case SolverKind::cholmod:
       if constexpr (is_double) {
-        return std::make_unique<CholmodSolver>();
+        return std::make_unique<CholmodSolver>(options, true);
       } else {
         throw Error(ErrorCode::unsupported_precision,
                     "the CHOLMOD solver works in double only; use refine or direct",

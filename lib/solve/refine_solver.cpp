@@ -1,8 +1,11 @@
 #include "solve/refine_solver.hpp"
 
 #include <chrono>
+#include <type_traits>
 
 #include "core/error.hpp"
+#include "solve/threads.hpp"
+#include "solve/cholmod_solver.hpp"
 
 namespace pm {
 
@@ -15,6 +18,45 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 void append_note(std::string& note, const std::string& text) {
   if (!note.empty()) note += "; ";
   note += text;
+}
+
+
+/// ||v||_inf of a compact MPFR vector, as an Mpfr of v's precision.
+Mpfr compact_norm_inf(const CompactMpfrArray& v) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (mpfr_cmpabs(v.ptr(i), v.ptr(best)) > 0) best = i;
+  Mpfr m = v.size() ? v.get(best) : Mpfr(0);
+  mpfr_abs(m.backend().data(), m.backend().data(), MPFR_RNDN);
+  return m;
+}
+
+/// scale_to_double (residual.hpp) on a compact vector: out := v 2^-k in double, ||out|| in [1/2, 1).
+long compact_scale_to_double(const CompactMpfrArray& v, double* out) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (mpfr_cmpabs(v.ptr(i), v.ptr(best)) > 0) best = i;
+  if (v.size() == 0 || mpfr_zero_p(v.ptr(best))) {
+    std::fill(out, out + v.size(), 0.0);
+    return 0;
+  }
+  const long k = mpfr_get_exp(v.ptr(best));
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    long e = 0;
+    double f = mpfr_get_d_2exp(&e, v.ptr(i), MPFR_RNDN);
+    out[i] = std::ldexp(f, static_cast<int>(e - k));
+  }
+  return k;
+}
+
+/// x += d 2^k, d converted exactly, one rounding per entry (t: scratch of >= 53 bits).
+void compact_add_scaled_double(CompactMpfrArray& x, const double* d, long k, mpfr_ptr t) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (d[i] == 0) continue;
+    mpfr_set_d(t, d[i], MPFR_RNDN);
+    mpfr_mul_2si(t, t, k, MPFR_RNDN);
+    mpfr_add(x.ptr(i), x.ptr(i), t, MPFR_RNDN);
+  }
 }
 
 }  // namespace
@@ -32,7 +74,7 @@ void RefinementSolver<T>::factor(const WeightedLaplacian<T>& L) {
   op_ = std::make_unique<LaplacianOperator<T>>(L);
   factor_ = std::make_unique<DoubleLaplacianFactor>();
   if (factor_->factor(L.num_vertices, op_->edges(), op_->weights_double(), L.pinned,
-                      options_.cholmod_threshold)) {
+                      double_factor_options(options_))) {
     report_.method = "refine(" + factor_->method() + ")";
   } else {
     factor_.reset();
@@ -51,6 +93,8 @@ typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve(const Matrix& b)
   if (b.rows() != op_->num_vertices())
     throw Error(ErrorCode::usage, "RefinementSolver::solve: right-hand side has the wrong number of rows");
   using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+  if constexpr (std::is_same_v<T, Mpfr>)
+    if (factor_) return solve_mpfr_block(b);
   auto t0 = std::chrono::steady_clock::now();
   const int pinned = op_->pinned();
   const ConvergenceTest<T> test(*op_, options_.tolerance);
@@ -131,6 +175,136 @@ typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve(const Matrix& b)
   }
   report_.solve_seconds += seconds_since(t0);
   return x;
+}
+
+template <class T>
+typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve_mpfr_block(const Matrix& b) {
+  if constexpr (!std::is_same_v<T, Mpfr>) {
+    (void)b;
+    throw Error(ErrorCode::internal, "solve_mpfr_block on a non-MPFR scalar");
+  } else {
+    // The refinement of solve() for all columns at once: one block double solve per step, the
+    // MPFR work (conversion, update, residual) of each column on one thread, columns shared out
+    // over the threads. A column's arithmetic never depends on the others or on the thread count.
+    using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+    auto t0 = std::chrono::steady_clock::now();
+    const int n = op_->num_vertices(), pinned = op_->pinned();
+    const int K = static_cast<int>(b.cols());
+    const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
+    const ConvergenceTest<T> test(*op_, options_.tolerance);
+    const int threads = resolved_threads(options_);
+    struct Column {
+      CompactMpfrArray b, x, r;
+      T norm_b, norm_r, norm_best;
+      long k = 0;
+      int steps = 0;
+      bool converged = false, stagnated = false, slow = false, active = true;
+    };
+    std::vector<Column> col(K);
+    refinement_steps_.assign(K, 0);
+    fallback_iterations_.assign(K, 0);
+    report_.converged = true;
+    parallel_for(K, threads, [&](int c) {
+      Column& s = col[c];
+      s.b = CompactMpfrArray(n, prec);
+      s.x = CompactMpfrArray(n, prec);
+      s.r = CompactMpfrArray(n, prec);
+      for (int i = 0; i < n; ++i)
+        if (i != pinned) mpfr_set(s.b.ptr(i), b(i, c).backend().data(), MPFR_RNDN);
+      for (int i = 0; i < n; ++i) mpfr_set(s.r.ptr(i), s.b.ptr(i), MPFR_RNDN);
+      s.norm_b = compact_norm_inf(s.b);
+      s.norm_r = s.norm_b;
+      s.norm_best = s.norm_b;
+      s.converged = test.converged(s.norm_r, s.norm_b, T(0));
+      s.active = !s.converged;
+    });
+    Eigen::MatrixXd D;
+    std::vector<int> active;
+    for (;;) {
+      active.clear();
+      for (int c = 0; c < K; ++c)
+        if (col[c].active && col[c].steps < options_.max_iterations) active.push_back(c);
+        else col[c].active = false;
+      if (active.empty()) break;
+      D.resize(n, static_cast<Eigen::Index>(active.size()));
+      parallel_for(static_cast<int>(active.size()), threads, [&](int j) {
+        col[active[j]].k = compact_scale_to_double(col[active[j]].r, D.col(j).data());
+      });
+      factor_->solve(D);
+      parallel_for(static_cast<int>(active.size()), threads, [&](int j) {
+        Column& s = col[active[j]];
+        mpfr_t t;
+        mpfr_init2(t, prec < 53 ? 53 : prec);
+        compact_add_scaled_double(s.x, D.col(j).data(), s.k, t);
+        ++s.steps;
+        op_->residual(s.b, s.x, s.r);
+        s.norm_r = compact_norm_inf(s.r);
+        const T norm_x = compact_norm_inf(s.x);
+        s.converged = test.converged(s.norm_r, s.norm_b, norm_x);
+        if (s.converged) {
+          s.active = false;
+        } else if (!(s.norm_r * 2 <= s.norm_best)) {  // failed to halve: κ u_double too large
+          s.stagnated = true;
+          s.active = false;
+          // Back to the best iterate (up to one rounding: any start serves the CG fallback).
+          for (int i = 0; i < n; ++i) D(i, j) = -D(i, j);
+          compact_add_scaled_double(s.x, D.col(j).data(), s.k, t);
+        } else {
+          using std::log;
+          const T rho = s.norm_r / s.norm_best;
+          const T still_needed = log(T(test.target(s.norm_b, norm_x) / s.norm_r)) / log(rho);
+          if (s.steps + to_double(still_needed) > options_.max_iterations) {
+            s.slow = true;
+            s.active = false;
+          }
+          s.norm_best = s.norm_r;
+        }
+        mpfr_clear(t);
+      });
+    }
+    Matrix x = Matrix::Zero(n, K);
+    for (int c = 0; c < K; ++c) {
+      Column& s = col[c];
+      int cg_iterations = 0;
+      if (!s.converged) {
+        // Fallback: flexible PCG over T from the best iterate (§3).
+        Vector bc(n), xc(n), r;
+        for (int i = 0; i < n; ++i) {
+          bc(i) = s.b.get(i);
+          xc(i) = s.x.get(i);
+        }
+        CgPreconditionerRef<T> M{factor_.get(), &diagonal_};
+        CgOutcome out = preconditioned_cg(*op_, M, bc, xc, r, test, options_.max_iterations);
+        cg_iterations = out.iterations;
+        s.norm_r = norm_inf(r);
+        s.converged = out.converged;
+        append_note(report_.note,
+                    "right-hand side " + std::to_string(c) + ": refinement " +
+                        (s.stagnated ? "stagnated" : s.slow ? "converged too slowly" : "hit the iteration cap") +
+                        " after " + std::to_string(s.steps) + " steps (κ·u_double too large); CG over " +
+                        ScalarTraits<T>::name() + " preconditioned by the double factor " +
+                        (s.converged ? "converged in " : "failed after ") + std::to_string(cg_iterations) +
+                        " iterations");
+        if (!s.converged) {
+          report_.converged = false;
+          report_.solve_seconds += seconds_since(t0);
+          throw Error(ErrorCode::numerical_failure,
+                      "mixed-precision solve did not reach " + test.describe() + " (CG: " + out.stop_reason + ")",
+                      "right-hand side " + std::to_string(c));
+        }
+        for (int i = 0; i < n; ++i) x(i, c) = xc(i);
+      } else {
+        for (int i = 0; i < n; ++i) mpfr_set(x(i, c).backend().data(), s.x.ptr(i), MPFR_RNDN);
+      }
+      refinement_steps_[c] = s.steps;
+      fallback_iterations_[c] = cg_iterations;
+      double rel = s.norm_b == 0 ? 0.0 : to_double(T(s.norm_r / s.norm_b));
+      report_.iterations = std::max(report_.iterations, s.steps + cg_iterations);
+      report_.relative_residual = std::max(report_.relative_residual, rel);
+    }
+    report_.solve_seconds += seconds_since(t0);
+    return x;
+  }
 }
 
 #define PM_X(T) template class RefinementSolver<T>;

@@ -36,12 +36,16 @@ class RefinementSolver : public SpdSolver<T> {
   /// iterations: max over right-hand sides of refinement steps (+ CG iterations after a fallback).
   /// relative_residual: max of ||b - L x||_inf / ||b||_inf, computed in T.
   SolveReport report() const override { return report_; }
+  const DoubleLaplacianFactor* double_factor() const override { return factor_.get(); }
   /// Refinement steps taken for each right-hand side of the last solve().
   const std::vector<int>& refinement_steps() const { return refinement_steps_; }
   /// CG iterations after a fallback for each right-hand side of the last solve() (0: none).
   const std::vector<int>& fallback_cg_iterations() const { return fallback_iterations_; }
 
  private:
+  /// Mpfr with a double factor: all columns refined together (one block solve per step), the
+  /// MPFR work of the columns in parallel on compact vectors.
+  Matrix solve_mpfr_block(const Matrix& b);
   SolverOptions options_;
   std::unique_ptr<LaplacianOperator<T>> op_;
   std::unique_ptr<DoubleLaplacianFactor> factor_;  ///< null when the double matrix is not SPD

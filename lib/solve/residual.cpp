@@ -48,6 +48,21 @@ LaplacianOperator<T>::LaplacianOperator(const WeightedLaplacian<T>& L)
     if (degree[i] > max_degree_) max_degree_ = degree[i];
     if (i != pinned_ && row_sum[i] > norm_inf_) norm_inf_ = row_sum[i];
   }
+  // CSR adjacency, each row's terms in edge order (a counting sort).
+  row_start_.assign(num_vertices_ + 1, 0);
+  for (int i = 0; i < num_vertices_; ++i) row_start_[i + 1] = row_start_[i] + degree[i];
+  row_nbr_.resize(2 * edges_.size());
+  row_edge_.resize(2 * edges_.size());
+  {
+    std::vector<int> next(row_start_.begin(), row_start_.end() - 1);
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+      auto [u, v] = edges_[e];
+      row_nbr_[next[u]] = v;
+      row_edge_[next[u]++] = static_cast<int>(e);
+      row_nbr_[next[v]] = u;
+      row_edge_[next[v]++] = static_cast<int>(e);
+    }
+  }
   if constexpr (is_mpfr<T>) {
     mpfr_weights_ = CompactMpfrArray(edges_.size(), working_precision());
     for (std::size_t e = 0; e < edges_.size(); ++e) mpfr_weights_.set(e, L.weights[e]);
@@ -87,31 +102,69 @@ typename LaplacianOperator<T>::Vector LaplacianOperator<T>::diagonal() const {
 
 template <class T>
 void LaplacianOperator<T>::residual(const Vector& b, const Vector& x, Vector& r) const {
-  // r_u = b_u - sum_{e = (u, v)} w_e (x_u - x_v); per edge t = x_v - x_u, r_u += w t, r_v -= w t.
-  r = b;
+  // r_u = b_u - sum_{e = (u, v)} w_e (x_u - x_v) = b_u + sum_e w_e (x_v - x_u), row by row.
+  if (r.size() != num_vertices_) r.resize(num_vertices_);
   if constexpr (is_mpfr<T>) {
     const mpfr_prec_t prec = mpfr_weights_.precision();
     ensure_precision(r, prec);
     mpfr_t t;
     mpfr_init2(t, prec);
-    for (std::size_t e = 0; e < edges_.size(); ++e) {
-      auto [u, v] = edges_[e];
-      mpfr_srcptr w = mpfr_weights_.ptr(e);
-      mpfr_sub(t, x(v).backend().data(), x(u).backend().data(), MPFR_RNDN);
-      mpfr_fma(r(u).backend().data(), w, t, r(u).backend().data(), MPFR_RNDN);
-      mpfr_neg(t, t, MPFR_RNDN);
-      mpfr_fma(r(v).backend().data(), w, t, r(v).backend().data(), MPFR_RNDN);
+    for (int u = 0; u < num_vertices_; ++u) {
+      mpfr_ptr ru = r(u).backend().data();
+      if (u == pinned_) {
+        mpfr_set_zero(ru, 1);
+        continue;
+      }
+      mpfr_srcptr xu = x(u).backend().data();
+      mpfr_set(ru, b(u).backend().data(), MPFR_RNDN);
+      for (int k = row_start_[u]; k < row_start_[u + 1]; ++k) {
+        mpfr_sub(t, x(row_nbr_[k]).backend().data(), xu, MPFR_RNDN);
+        mpfr_fma(ru, mpfr_weights_.ptr(row_edge_[k]), t, ru, MPFR_RNDN);
+      }
     }
     mpfr_clear(t);
   } else {
-    for (std::size_t e = 0; e < edges_.size(); ++e) {
-      auto [u, v] = edges_[e];
-      T t = weights_[e] * (x(v) - x(u));
-      r(u) += t;
-      r(v) -= t;
+    for (int u = 0; u < num_vertices_; ++u) {
+      if (u == pinned_) {
+        r(u) = 0;
+        continue;
+      }
+      T acc = b(u);
+      for (int k = row_start_[u]; k < row_start_[u + 1]; ++k)
+        acc += weights_[row_edge_[k]] * (x(row_nbr_[k]) - x(u));
+      r(u) = acc;
     }
   }
-  r(pinned_) = 0;
+}
+
+template <class T>
+void LaplacianOperator<T>::residual(const CompactMpfrArray& b, const CompactMpfrArray& x,
+                                    CompactMpfrArray& r) const {
+  if constexpr (is_mpfr<T>) {
+    const mpfr_prec_t prec = mpfr_weights_.precision();
+    if (r.precision() != prec || r.size() != static_cast<std::size_t>(num_vertices_) ||
+        x.size() != r.size() || b.size() != r.size())
+      throw Error(ErrorCode::usage, "LaplacianOperator::residual: compact vectors of the wrong size or precision");
+    mpfr_t t;
+    mpfr_init2(t, prec);
+    for (int u = 0; u < num_vertices_; ++u) {
+      mpfr_ptr ru = r.ptr(u);
+      if (u == pinned_) {
+        mpfr_set_zero(ru, 1);
+        continue;
+      }
+      mpfr_srcptr xu = x.ptr(u);
+      mpfr_set(ru, b.ptr(u), MPFR_RNDN);
+      for (int k = row_start_[u]; k < row_start_[u + 1]; ++k) {
+        mpfr_sub(t, x.ptr(row_nbr_[k]), xu, MPFR_RNDN);
+        mpfr_fma(ru, mpfr_weights_.ptr(row_edge_[k]), t, ru, MPFR_RNDN);
+      }
+    }
+    mpfr_clear(t);
+  } else {
+    (void)b, (void)x, (void)r;
+    throw Error(ErrorCode::usage, "compact MPFR residual on a non-MPFR operator");
+  }
 }
 
 template <class T>

@@ -41,7 +41,12 @@ class LaplacianOperator {
   Vector diagonal() const;
 
   /// r := b - L x (pinned entry of r := 0). x's pinned entry must be 0. r is resized if needed.
+  /// Row by row (r_u = b_u + sum_{e=(u,v)} w_e (x_v - x_u), terms in a fixed order): each entry is
+  /// written once, by one thread, so the bits never depend on how rows are shared out.
   void residual(const Vector& b, const Vector& x, Vector& r) const;
+  /// The same on compact MPFR vectors (Mpfr only: Error(usage) otherwise); r must have the
+  /// operator's precision and num_vertices entries.
+  void residual(const CompactMpfrArray& b, const CompactMpfrArray& x, CompactMpfrArray& r) const;
   /// y := L x (pinned entry of y := 0).
   void apply(const Vector& x, Vector& y) const;
 
@@ -54,6 +59,9 @@ class LaplacianOperator {
   int max_degree_ = 0;
   double norm_inf_ = 0;
   std::vector<std::array<int, 2>> edges_;
+  std::vector<int> row_start_;   ///< [n+1] CSR adjacency: row u is [row_start_[u], row_start_[u+1])
+  std::vector<int> row_nbr_;     ///< [2m] the other endpoint
+  std::vector<int> row_edge_;    ///< [2m] the edge (index into the weights)
   std::vector<T> weights_;       ///< [m] non-Mpfr scalars
   CompactMpfrArray mpfr_weights_;  ///< [m] Mpfr only
 };

@@ -42,7 +42,19 @@ struct SolverOptions {
   int cholmod_threshold = 20000;  ///< vertices above which `automatic` uses CHOLMOD (double)
   double tolerance = 0;           ///< relative residual target; 0 means a small multiple of T's unit roundoff
   int max_iterations = 100;       ///< refinement / CG iteration cap
+  /// Threads of the numeric layer: BLAS under CHOLMOD and the library's own parallel loops
+  /// (right-hand sides, MPFR residuals). 0: PM_THREADS, else OPENBLAS_NUM_THREADS, else the
+  /// hardware concurrency. The library's own loops reduce in a fixed order, so their bits do not
+  /// depend on it; BLAS's last bits do (see `deterministic`).
+  int threads = 0;
+  /// Pins every library to one fixed configuration (BLAS on one thread): the bits then do not
+  /// depend on `threads`, which still parallelises the library's own loops.
+  bool deterministic = false;
 };
+
+/// The thread count `options` resolves to (>= 1), and the one BLAS gets (1 when deterministic).
+int resolved_threads(const SolverOptions& options);
+int resolved_blas_threads(const SolverOptions& options);
 
 /// What a solve did, for the report.
 struct SolveReport {
@@ -53,6 +65,8 @@ struct SolveReport {
   double factor_seconds = 0, solve_seconds = 0;
   std::string note;                ///< e.g. fallback messages
 };
+
+class DoubleLaplacianFactor;
 
 template <class T>
 class SpdSolver {
@@ -65,6 +79,9 @@ class SpdSolver {
   /// that of x is 0). Throws Error(numerical_failure) when it cannot reach the tolerance.
   virtual Matrix solve(const Matrix& b) = 0;
   virtual SolveReport report() const = 0;
+  /// The double factor of the pinned Laplacian this solver rests on (refinement, CG, the double
+  /// solvers), or null (direct factorizations over T). Diagnostics run on it in double.
+  virtual const DoubleLaplacianFactor* double_factor() const { return nullptr; }
 };
 
 /// The solver the options ask for, for a system of n vertices.

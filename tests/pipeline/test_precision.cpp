@@ -323,12 +323,12 @@ TEST_CASE("refinement and a direct MPFR factorization agree at 128 bits") {
   set_mpfr_precision_bits(128);
   MESSAGE(ra.solve.method << " vs " << rb.solve.method << ": " << d << " digits; vs 256-bit refinement: "
                           << da << " and " << db << " digits");
-  // Both solvers reach the 128-bit answer (checked against 256 bits); their Re Ω differ by ~1e-19
-  // relative to |Ω| on this surface, which is under investigation (closing note), so that
-  // comparison is reported, not asserted.
+  // Both solvers reach the 128-bit answer (checked against 256 bits), and agree with each other
+  // to the claimed digits relative to max |Ω|. (Re Ω ≈ 6e-21 here: the ~1e-19 seen earlier was
+  // the difference relative to Re Ω itself, 3e-40 absolute, below the 128-bit rounding of |Ω|.)
   CHECK(da >= 35);
   CHECK(db >= 35);
-  WARN(d >= 35);
+  CHECK(d >= 35);
 }
 
 TEST_CASE("certify: exact flat torus enclosure contains Im tau and is tight") {

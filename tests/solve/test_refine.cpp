@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Sparse>
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <fstream>
@@ -12,7 +13,9 @@
 #include "core/error.hpp"
 #include "solve/cg_solver.hpp"
 #include "solve/double_factor.hpp"
+#include "solve/cholmod_solver.hpp"
 #include "solve/refine_solver.hpp"
+#include "solve/threads.hpp"
 
 using namespace pm;
 
@@ -457,4 +460,70 @@ TEST_CASE("refinement: a double matrix that is not positive definite goes to Jac
   Mat<Mpfr> xd = direct_solve(L, b);
   CHECK(to_double(Mpfr(max_abs<Mpfr>(x - xd) / max_abs<Mpfr>(xd))) <=
         1000 * condition_estimate(L) * to_double(unit_roundoff<Mpfr>()));
+}
+
+TEST_CASE("threads: refinement bits do not depend on the thread count; BLAS pinned when deterministic") {
+  MpfrPrecision prec(256);
+  auto L = bumpy_torus<Mpfr>(40, 24);
+  Mat<Mpfr> b = random_rhs<Mpfr>(L.num_vertices, 4, 11);
+  auto run = [&](int threads, bool deterministic) {
+    SolverOptions o;
+    o.cholmod_threshold = cholmod_available() ? 0 : 1 << 30;  // CHOLMOD (and its BLAS) when built
+    o.threads = threads;
+    o.deterministic = deterministic;
+    RefinementSolver<Mpfr> s(o);
+    s.factor(L);
+    return s.solve(b);
+  };
+  // --deterministic: BLAS on one thread, so every bit is the same whatever --threads says.
+  Mat<Mpfr> d1 = run(1, true), d2 = run(2, true), d3 = run(3, true);
+  bool same = true;
+  for (Eigen::Index i = 0; i < d1.rows(); ++i)
+    for (Eigen::Index c = 0; c < d1.cols(); ++c)
+      same = same && mpfr_equal_p(d1(i, c).backend().data(), d2(i, c).backend().data()) &&
+             mpfr_equal_p(d1(i, c).backend().data(), d3(i, c).backend().data());
+  CHECK(same);
+  // Without it the BLAS may round differently with its thread count; the solutions still agree
+  // to the refinement's accuracy (κ u_T, proofs/precision.md §2).
+  Mat<Mpfr> f1 = run(1, false), f2 = run(2, false);
+  const double rel = to_double(Mpfr(max_abs<Mpfr>(Mat<Mpfr>(f1 - f2)) / max_abs<Mpfr>(f1)));
+  MESSAGE("threads 1 vs 2 (BLAS free): max |x1 - x2| / max |x| = " << rel);
+  CHECK(rel <= 1000 * condition_estimate(L) * to_double(unit_roundoff<Mpfr>()));
+  // And the same thread count twice gives the same bits.
+  Mat<Mpfr> f2b = run(2, false);
+  bool again = true;
+  for (Eigen::Index i = 0; i < f2.rows(); ++i)
+    for (Eigen::Index c = 0; c < f2.cols(); ++c)
+      again = again && mpfr_equal_p(f2(i, c).backend().data(), f2b(i, c).backend().data());
+  CHECK(again);
+}
+
+TEST_CASE("threads: the BLAS thread control sets and restores its count (OpenBLAS only)") {
+  const int before = blas_threads();
+  if (before == 0) {
+    MESSAGE("no OpenBLAS thread control in this process: nothing to check");
+    return;
+  }
+  {
+    BlasThreadScope one(1);
+    CHECK(blas_threads() == 1);
+  }
+  CHECK(blas_threads() == before);
+  SolverOptions o;
+  o.threads = 2;
+  CHECK(resolved_threads(o) == 2);
+  CHECK(resolved_blas_threads(o) == 2);
+  o.deterministic = true;
+  CHECK(resolved_blas_threads(o) == 1);
+}
+
+TEST_CASE("threads: parallel_for runs every index once and rethrows the first error by index") {
+  std::vector<int> hits(37, 0);
+  parallel_for(37, 3, [&](int i) { hits[i] += 1; });
+  CHECK(std::all_of(hits.begin(), hits.end(), [](int h) { return h == 1; }));
+  CHECK_THROWS_WITH(parallel_for(10, 2,
+                                 [](int i) {
+                                   if (i == 3 || i == 6) throw Error(ErrorCode::usage, "index " + std::to_string(i));
+                                 }),
+                    doctest::Contains("index 3"));
 }
