@@ -41,6 +41,7 @@ pm_module(period    DEPS core solve forms reduce)
 pm_module(generate  DEPS core mesh)
 pm_module(doubling  DEPS core)
 pm_module(pipeline  DEPS core mesh homology topology solve forms period reduce generate doubling)
+pm_module(extrapolate DEPS core solve reduce)
 
 target_link_libraries(pm_core PUBLIC Eigen3::Eigen Boost::headers PkgConfig::MPFR PkgConfig::GMP quadmath)
 if(PM_HAVE_CHOLMOD)

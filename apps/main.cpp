@@ -14,6 +14,7 @@
 #include "core/json.hpp"
 #include "doubling/punch.hpp"
 #include "generate/reference_surfaces.hpp"
+#include "cmd_reference.hpp"
 #include "mesh/load.hpp"
 #include "pipeline/analysis.hpp"
 #include "reduce/compare.hpp"
@@ -402,6 +403,8 @@ int main(int argc, char** argv) {
       check_known(a, {"--method", "--json", "--precision", "--solver", "--intrinsic-delaunay", "--quiet", "--dump"});
       return cmd_default(a);
     }
+    if (cmd == "generate" && pm::cli::is_generate_family(argc - 2, argv + 2)) return pm::cli::cmd_generate_family(argc - 2, argv + 2);
+    if (cmd == "extrapolate") return pm::cli::cmd_extrapolate(argc - 2, argv + 2);
     Args a = parse_args(argc, argv, 2);
     if (cmd == "period") return cmd_period(a);
     if (cmd == "topology") return cmd_topology(a);

@@ -247,3 +247,27 @@ Surface genus_surface(int genus, int resolution) {
 Surface default_genus2_surface() { return genus_surface(2, 10); }
 
 }  // namespace pm
+
+namespace pm {
+
+Surface mobius_invert(const Surface& s, const std::array<double, 3>& c) {
+  if (!s.embedded()) throw Error(ErrorCode::usage, "mobius_invert needs an embedded surface");
+  std::vector<std::array<double, 3>> pos;
+  for (const auto& p : s.positions) {
+    double d[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+    double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (!(r2 > 0)) throw Error(ErrorCode::usage, "mobius_invert: a vertex lies at the centre");
+    pos.push_back({c[0] + d[0] / r2, c[1] + d[1] / r2, c[2] + d[2] / r2});
+  }
+  std::vector<std::array<int, 3>> faces;
+  const Complex& cx = s.complex;
+  for (int f = 0; f < cx.num_faces(); ++f) faces.push_back({cx.he_vertex[3 * f], cx.he_vertex[3 * f + 2], cx.he_vertex[3 * f + 1]});
+  Surface out;
+  out.complex = build_complex(cx.num_vertices, faces);
+  out.positions = std::move(pos);
+  out.input_vertex = s.input_vertex;
+  out.input_face = s.input_face;
+  return out;
+}
+
+}  // namespace pm

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "generate/double_cover.hpp"
 #include "generate/planar_delaunay.hpp"
 #include "generate/reference_surfaces.hpp"
 
@@ -142,63 +143,17 @@ Surface hyperelliptic_cover(const std::vector<std::complex<double>>& branch_poin
   const int F = sphere.num_faces();
   std::set<std::pair<int, int>> slit_set;
   for (auto [a, b] : slit_chords) slit_set.insert({std::min(a, b), std::max(a, b)});
-  auto is_slit = [&](int h) {
-    int a = sphere.tail(h), b = sphere.head(h);
-    return slit_set.count({std::min(a, b), std::max(a, b)}) > 0;
-  };
-
-  // Cover: sheet s face f is face s F + f. Twins cross sheets at slit edges.
-  Complex c;
-  const int H = 6 * F;
-  c.he_twin.resize(H);
-  for (int s = 0; s < 2; ++s)
-    for (int h = 0; h < 3 * F; ++h) {
-      int t = sphere.he_twin[h];
-      if (t < 0) throw Error(ErrorCode::internal, "hyperelliptic_cover: base sphere is not closed");
-      int sheet = is_slit(h) ? 1 - s : s;
-      c.he_twin[s * 3 * F + h] = sheet * 3 * F + t;
-    }
-  // Vertices: corners (tails) identified across twins, tail(H) ~ tail(next(twin H)).
-  std::vector<int> parent(H);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (int g = 0; g < H; ++g) {
-    int a = find(g), b = find(Complex::next(c.he_twin[g]));
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-  std::vector<int> vertex_of_root(H, -1);
-  c.he_vertex.resize(H);
-  std::vector<int> base_point;  // planar point of each cover vertex
-  for (int g = 0; g < H; ++g) {
-    int r = find(g);
-    if (vertex_of_root[r] < 0) {
-      vertex_of_root[r] = (int)base_point.size();
-      base_point.push_back(sphere.he_vertex[g % (3 * F)]);
-    }
-    c.he_vertex[g] = vertex_of_root[r];
-  }
-  c.num_vertices = (int)base_point.size();
-  c.he_edge.assign(H, -1);
-  Surface out;
   auto planar = [&](int sphere_vertex) { return pts[sphere_vertex < NP ? sphere_vertex : sphere_vertex - NP]; };
-  for (int g = 0; g < H; ++g) {
-    if (c.he_edge[g] >= 0) continue;
-    int e = (int)c.edge_halfedge.size();
-    c.edge_halfedge.push_back(g);
-    c.he_edge[g] = c.he_edge[c.he_twin[g]] = e;
-    Point p = planar(sphere.tail(g % (3 * F))), q = planar(sphere.head(g % (3 * F)));
-    out.edge_sq_lengths.push_back((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]));
+  std::vector<char> slit(sphere.num_edges(), 0);
+  std::vector<double> sq(sphere.num_edges(), 0.0);
+  for (int e = 0; e < sphere.num_edges(); ++e) {
+    int h = sphere.edge_halfedge[e], a = sphere.tail(h), b = sphere.head(h);
+    slit[e] = slit_set.count({std::min(a, b), std::max(a, b)}) > 0;
+    Point p = planar(a), q = planar(b);
+    sq[e] = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]);
   }
-  c.check_invariants();
-  out.complex = std::move(c);
-  out.input_vertex.resize(out.complex.num_vertices);
-  std::iota(out.input_vertex.begin(), out.input_vertex.end(), 0);
-  out.input_face.resize(out.complex.num_faces());
-  std::iota(out.input_face.begin(), out.input_face.end(), 0);
-  return out;
+  (void)F;
+  return generate_detail::double_cover(sphere, slit, sq);
 }
 
 }  // namespace pm

@@ -70,6 +70,12 @@ std::string canonical_rational_text(const std::string& text);
 // ----------------------------------------------------------------------------------------------
 // Embedded closed surfaces
 
+/// The image of an embedded surface under the inversion p -> c + (p - c) / |p - c|^2 of R^3 in the
+/// unit sphere about c: a conformal (anti-conformal on R^3, orientation-reversing) map, so with the
+/// faces reversed to stay outward the image is conformally the same surface (same period matrix).
+/// Simplicial embedded input with no vertex at c; Error(usage) otherwise.
+Surface mobius_invert(const Surface& surface, const std::array<double, 3>& center);
+
 /// Torus of revolution ((R + r cos v) cos u, (R + r cos v) sin u, r sin v), u = 2 pi i / n_u,
 /// v = 2 pi j / n_v, cells split along (i,j)-(i+1,j+1). Faces are counter-clockwise for the
 /// outward normal, because d/du x d/dv is outward. a = parallel (u increasing), b = meridian
@@ -152,5 +158,53 @@ Surface regular_octagon_surface(int refinement, double grading = 1.0);
 /// have angle 4 pi. Slits must be 2h apart; branch points 2h apart. Throws Error(usage).
 Surface hyperelliptic_cover(const std::vector<std::complex<double>>& branch_points, int resolution,
                             double grading = 1.0);
+
+/// A point of the Riemann sphere: a finite x, or infinity.
+struct SpherePoint {
+  std::complex<double> x{0.0, 0.0};
+  bool infinite = false;
+};
+
+/// The resolution of hyperelliptic_sphere_cover: coarse spherical triangulation with
+/// `coarse_vertices` vertices (branch points included), subdivided `subdivisions` times; the cover
+/// has faces = 2 (2 coarse_vertices - 4) 4^subdivisions faces.
+struct BranchedCoverPlan {
+  int coarse_vertices = 0;
+  int subdivisions = 0;
+  long long faces = 0;
+};
+
+/// The plan with `subdivisions` levels whose face count is nearest to target_faces: coarse
+/// vertices round((target / (2 4^K) + 4) / 2), at least max(24, 3 #branch + 12) (so within 1% of
+/// any target >= 2 (2 that - 4) 4^K; Error(usage) below that, above 2^31 faces or 600000 coarse
+/// vertices). #branch counts infinity.
+BranchedCoverPlan plan_branched_cover(int branch_points, long long target_faces, int subdivisions = 0);
+
+/// The number of branch points of hyperelliptic_sphere_cover's curve: infinity counted, added
+/// when the finite points are odd in number and it is not listed.
+int branch_point_count(const std::vector<SpherePoint>& branch_points);
+
+/// The hyperelliptic curve y^2 = prod (x - e_k) over the finite e_k (infinity is a branch point
+/// when listed, and must be listed exactly when the number of finite points is odd; an odd count
+/// without it adds it) as a closed intrinsic surface that carries a *smooth* metric conformal to
+/// the curve, so the discrete period matrix converges at second order with no cone points:
+/// * the branch points are moved to the sphere S^2 (x = (X + iY)/(1 + Z)) and normalised by a
+///   Mobius map (conformal barycentre at the centre; an isomorphism of the curve);
+/// * a coarse spherical Delaunay triangulation of them plus quasi-uniform (Fibonacci) filler
+///   points is subdivided `subdivisions` times (midpoint subdivision of each coarse triangle,
+///   centrally projected to the sphere); the family over K is nested (level K + 1 subdivides level
+///   K and every level-K vertex keeps its position), so it refines regularly;
+/// * the two sheets are glued crosswise along edge paths pairing the branch points;
+/// * edge lengths are those of the metric g = ds_S^2 / prod_k |V - P_k| (chordal distances), smooth
+///   on the cover (cone angle 2 pi everywhere), computed in the zeta charts near branch points and
+///   on the sphere elsewhere, blended by a smooth partition of unity.
+/// Derivation: proofs/reference-surfaces.md, "Hyperelliptic covers on the sphere". At least 3
+/// branch points in total (4 after adding infinity), at most 200, distinct (Error(usage)).
+Surface hyperelliptic_sphere_cover(const std::vector<SpherePoint>& branch_points, int coarse_vertices,
+                                   int subdivisions);
+
+/// hyperelliptic_sphere_cover at plan_branched_cover(branch_point_count, target_faces, 0): the most
+/// accurate single mesh of that size (a fresh Delaunay mesh; bench/RESULTS.md).
+Surface hyperelliptic_sphere_cover(const std::vector<SpherePoint>& branch_points, long long target_faces);
 
 }  // namespace pm

@@ -1,0 +1,80 @@
+#include "cmd_args.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace pm::cli {
+
+std::string CmdArgs::get(const std::string& key, const std::string& fallback) const {
+  auto it = options.find(key);
+  return it == options.end() ? fallback : it->second;
+}
+
+double CmdArgs::number(const std::string& key, double fallback) const {
+  if (!has(key)) return fallback;
+  const std::string& t = options.at(key);
+  try {
+    size_t pos = 0;
+    double v = std::stod(t, &pos);
+    if (pos != t.size()) throw std::invalid_argument("");
+    return v;
+  } catch (...) {
+    throw Error(ErrorCode::usage, "option needs a number", key + " " + t);
+  }
+}
+
+long long CmdArgs::integer(const std::string& key, long long fallback) const {
+  if (!has(key)) return fallback;
+  const std::string& t = options.at(key);
+  try {
+    size_t pos = 0;
+    long long v = std::stoll(t, &pos, 10);
+    if (pos != t.size()) throw std::invalid_argument("");
+    return v;
+  } catch (...) {
+    throw Error(ErrorCode::usage, "option needs an integer", key + " " + t);
+  }
+}
+
+std::vector<double> CmdArgs::numbers(const std::string& key) const {
+  std::vector<double> out;
+  if (!has(key)) return out;
+  std::stringstream ss(options.at(key));
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      size_t pos = 0;
+      double v = std::stod(item, &pos);
+      if (pos != item.size()) throw std::invalid_argument("");
+      out.push_back(v);
+    } catch (...) {
+      throw Error(ErrorCode::usage, "option needs comma-separated numbers", key + " " + options.at(key));
+    }
+    if (out.size() > 64) throw Error(ErrorCode::usage, "too many numbers", key);
+  }
+  return out;
+}
+
+CmdArgs parse_cmd_args(int argc, char** argv, const std::vector<std::string>& flags, const std::vector<std::string>& valued) {
+  CmdArgs a;
+  for (int i = 0; i < argc; ++i) {
+    std::string s = argv[i];
+    if (s.size() >= 2 && s[0] == '-' && !(s.size() > 1 && (std::isdigit((unsigned char)s[1]) || s[1] == '.'))) {
+      if (std::find(flags.begin(), flags.end(), s) != flags.end()) {
+        a.options[s] = "1";
+      } else if (std::find(valued.begin(), valued.end(), s) != valued.end()) {
+        if (i + 1 >= argc) throw Error(ErrorCode::usage, "option needs a value", s);
+        a.options[s] = argv[++i];
+      } else {
+        throw Error(ErrorCode::usage, "unknown option", s);
+      }
+    } else {
+      a.positional.push_back(s);
+    }
+  }
+  return a;
+}
+
+}  // namespace pm::cli

@@ -1,0 +1,79 @@
+// Hyperelliptic covers on the sphere (pm::hyperelliptic_sphere_cover): convergence of the
+// discrete period matrix (energy method, double) to the Sage references, over nested
+// subdivision levels of one coarse mesh, with observed orders in h ~ F^(-1/2). Prints Markdown
+// rows for bench/RESULTS.md ("Reference values: branched covers and extrapolation").
+// Usage: bench_sphere_covers REFERENCE_JSON CURVE COARSE KMIN KMAX
+//   CURVE: x6m1 | bolza | x4m1 | x3m1 | clustered
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/json.hpp"
+#include "generate/reference_surfaces.hpp"
+#include "period/period_matrix.hpp"
+#include "reduce/compare.hpp"
+#include "topology/symplectic.hpp"
+
+using namespace pm;
+
+int main(int argc, char** argv) {
+  if (argc < 6) {
+    std::fprintf(stderr, "usage: bench_sphere_covers REFERENCE_JSON CURVE COARSE KMIN KMAX\n");
+    return 2;
+  }
+  std::string curve = argv[2];
+  int coarse = std::atoi(argv[3]), kmin = std::atoi(argv[4]), kmax = std::atoi(argv[5]);
+  using C = std::complex<double>;
+  std::vector<SpherePoint> b;
+  std::string ref;
+  const double pi = 3.14159265358979323846;
+  if (curve == "x6m1") {
+    for (int k = 0; k < 6; ++k) b.push_back({std::polar(1.0, pi * k / 3)});
+    ref = "g2_x6_minus_1";
+  } else if (curve == "bolza") {
+    for (C x : {C(0, 0), C(1, 0), C(-1, 0), C(0, 1), C(0, -1)}) b.push_back({x});
+    ref = "g2_bolza";
+  } else if (curve == "x4m1") {
+    for (C x : {C(1, 0), C(-1, 0), C(0, 1), C(0, -1)}) b.push_back({x});
+    ref = "g1_x3_minus_x";
+  } else if (curve == "x3m1") {
+    for (int k = 0; k < 3; ++k) b.push_back({std::polar(1.0, 2 * pi * k / 3)});
+    ref = "g1_x3_minus_1";
+  } else if (curve == "legendre2") {
+    for (C x : {C(0, 0), C(1, 0), C(2, 0)}) b.push_back({x});
+    ref = "g1_legendre_2";
+  } else {
+    std::fprintf(stderr, "unknown curve\n");
+    return 2;
+  }
+  JsonValue doc = read_json_file(argv[1]);
+  auto refm = period_matrix_from_text<double>(read_period_matrix_json(doc.at("curves").at(ref).at("riemann_matrix")));
+  double prev = 0;
+  long prevF = 0;
+  for (int K = kmin; K <= kmax; ++K) {
+    auto t0 = std::chrono::steady_clock::now();
+    Surface s = hyperelliptic_sphere_cover(b, coarse, K);
+    std::vector<double> l = s.squared_lengths_double();
+    for (double& x : l) x = std::sqrt(x);
+    SymplecticBasis basis = compute_symplectic_basis(s.complex, l);
+    auto r = compute_period_matrices<double>(s.complex, squared_lengths<double>(s), basis.dual_cochains);
+    auto o = r.method("energy").omega;
+    CompareOptions co;
+    co.search_radius = 0.5;
+    auto c = compare_period_matrices<double>({o.re, o.im}, refm, 0.5, co);
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    long F = s.complex.num_faces();
+    double d = double(c.distance);
+    std::printf("| %s | %d | %d | %ld | %.3e | %s | %.1f |\n", curve.c_str(), coarse, K, F, d,
+                prevF ? std::to_string(std::log(prev / d) / (0.5 * std::log(double(F) / prevF))).substr(0, 5).c_str() : "",
+                secs);
+    std::fflush(stdout);
+    prev = d;
+    prevF = F;
+  }
+}

@@ -1,0 +1,177 @@
+// Convergence to known limits and extrapolation on generated surfaces: proofs/extrapolation.md,
+// proofs/reference-surfaces.md ("Hyperelliptic covers on the sphere").
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <numbers>
+
+#include "core/json.hpp"
+#include "extrapolate/extrapolate.hpp"
+#include "generate/reference_surfaces.hpp"
+#include "generate/subdivide.hpp"
+#include "period/period_matrix.hpp"
+#include "reduce/compare.hpp"
+#include "topology/symplectic.hpp"
+
+using namespace pm;
+
+namespace {
+constexpr double pi = std::numbers::pi;
+
+ComplexMatrix<double> omega_of(const Surface& s) {
+  std::vector<double> l = s.squared_lengths_double();
+  for (double& x : l) x = std::sqrt(x);
+  SymplecticBasis basis = compute_symplectic_basis(s.complex, l);
+  auto r = compute_period_matrices<double>(s.complex, squared_lengths<double>(s), basis.dual_cochains);
+  auto o = r.method("energy").omega;
+  return {o.re, o.im};
+}
+
+ComplexMatrix<double> tau_matrix(std::complex<double> tau) {
+  ComplexMatrix<double> m{RealMatrix<double>(1, 1), RealMatrix<double>(1, 1)};
+  m.re(0, 0) = tau.real();
+  m.im(0, 0) = tau.imag();
+  return m;
+}
+
+double distance(const ComplexMatrix<double>& a, const ComplexMatrix<double>& b) {
+  CompareOptions co;
+  co.search_radius = 0.5;
+  auto c = compare_period_matrices<double>(a, b, 0.5, co);
+  REQUIRE(!c.distance_is_lower_bound);
+  CHECK(!c.mirror);
+  return c.distance;
+}
+
+/// |entries| error of `omega` against the exact matrix brought into omega's basis.
+double entry_error(const ComplexMatrix<double>& omega, const ComplexMatrix<double>& exact) {
+  CompareOptions co;
+  co.search_radius = 0.5;
+  auto c = compare_period_matrices<double>(exact, omega, 0.5, co);
+  REQUIRE(c.transform.size() > 0);
+  auto e = apply_symplectic<double>(c.transform, exact);
+  double m = 0;
+  for (int i = 0; i < e.rows(); ++i)
+    for (int j = 0; j < e.rows(); ++j) m = std::max(m, std::hypot(e.re(i, j) - omega.re(i, j), e.im(i, j) - omega.im(i, j)));
+  return m;
+}
+
+/// Complete elliptic integral K(m) = pi / (2 AGM(1, sqrt(1 - m))).
+double elliptic_k(double m) {
+  double a = 1, b = std::sqrt(1 - m);
+  for (int i = 0; i < 40; ++i) {
+    double an = 0.5 * (a + b);
+    b = std::sqrt(a * b);
+    a = an;
+  }
+  return pi / (2 * a);
+}
+
+/// tau of y^2 = x (x - 1) (x - lambda), 0 < lambda < 1: i K(1 - lambda) / K(lambda).
+std::complex<double> legendre_tau(double lambda) { return {0, elliptic_k(1 - lambda) / elliptic_k(lambda)}; }
+
+double rate(double e0, double e1, long long f0, long long f1) { return std::log(e0 / e1) / (0.5 * std::log(double(f1) / f0)); }
+}  // namespace
+
+TEST_CASE("sphere cover, genus 1: converges to the AGM modulus at order >= 1.9 (clustered points, inf)") {
+  // y^2 = x (x - 1) (x - 0.3): branch points 0, 1, 0.3, inf.
+  // Four clustered real points e1 < e2 < e3 < e4: the curve is y^2 = x (x - 1) (x - lambda) with
+  // lambda = T(e2), T the Mobius map e1, e3, e4 -> 0, 1, inf.
+  const double e1 = 0, e2 = 0.05, e3 = 0.1, e4 = 3;
+  const double lam2 = (e2 - e1) * (e4 - e3) / ((e4 - e2) * (e3 - e1));
+  struct Case {
+    std::vector<SpherePoint> b;
+    double lambda;
+  };
+  std::vector<Case> cases = {{{{{0, 0}}, {{1, 0}}, {{0.3, 0}}}, 0.3},
+                             {{{{e1, 0}}, {{e2, 0}}, {{e3, 0}}, {{e4, 0}}}, lam2}};
+  for (const auto& cs : cases) {
+    CAPTURE(cs.lambda);
+    const auto exact = tau_matrix(legendre_tau(cs.lambda));
+    std::vector<double> err;
+    std::vector<long long> faces;
+    for (int K = 1; K <= 3; ++K) {
+      Surface s = hyperelliptic_sphere_cover(cs.b, 40, K);
+      faces.push_back(s.complex.num_faces());
+      err.push_back(distance(omega_of(s), exact));
+    }
+    CAPTURE(err[0]);
+    CAPTURE(err[1]);
+    CAPTURE(err[2]);
+    CHECK(rate(err[0], err[1], faces[0], faces[1]) >= 1.9);
+    CHECK(rate(err[1], err[2], faces[1], faces[2]) >= 1.9);
+    CHECK(err[2] < 1e-5);
+  }
+}
+
+TEST_CASE("sphere cover, genus 2: the Bolza curve (inf a branch point) at order >= 1.9 against Sage") {
+  const std::string path = std::string(PM_SHARED_DIR) + "/reference/riemann_matrices.json";
+  if (!std::filesystem::exists(path)) {
+    MESSAGE("skipped: " << path << " is absent");
+    return;
+  }
+  JsonValue doc = read_json_file(path);
+  auto ref = period_matrix_from_text<double>(read_period_matrix_json(doc.at("curves").at("g2_bolza").at("riemann_matrix")));
+  std::vector<SpherePoint> b = {{{0, 0}}, {{1, 0}}, {{-1, 0}}, {{0, 1}}, {{0, -1}}};  // inf added
+  std::vector<double> err;
+  std::vector<long long> faces;
+  for (int K = 1; K <= 3; ++K) {
+    Surface s = hyperelliptic_sphere_cover(b, 40, K);
+    faces.push_back(s.complex.num_faces());
+    err.push_back(distance(omega_of(s), ref));
+  }
+  CAPTURE(err[0]);
+  CAPTURE(err[1]);
+  CAPTURE(err[2]);
+  CHECK(rate(err[1], err[2], faces[1], faces[2]) >= 1.9);
+  CHECK(err[2] < 1e-4);
+}
+
+TEST_CASE("extrapolation: tori of revolution to their exact modulus; the estimate covers the error") {
+  // Levels 8x4 .. 64x32 (<= 4096 faces), R/r = 2 and 3, and a Mobius-inverted image (R/r = 2).
+  struct Case {
+    double R, r;
+    bool invert;
+  };
+  for (Case cs : {Case{2, 1, false}, Case{3, 1, false}, Case{2, 1, true}}) {
+    CAPTURE(cs.R);
+    CAPTURE(cs.invert);
+    std::vector<ExtrapolationLevel<double>> levels;
+    for (int k = 0; k < 4; ++k) {
+      Surface s = torus_of_revolution(cs.R, cs.r, 8 << k, 4 << k);
+      if (cs.invert) s = mobius_invert(s, {2.5, 0.5, 1.5});
+      levels.push_back({"torus", s.complex.num_faces(), omega_of(s), IntMatrix()});
+    }
+    const auto exact = tau_matrix({0, cs.r / std::sqrt(cs.R * cs.R - cs.r * cs.r)});
+    ExtrapolationResult<double> x = extrapolate(levels);
+    const double raw = entry_error(levels.back().omega, exact), extrapolated = entry_error(x.omega, exact);
+    CAPTURE(raw);
+    CAPTURE(extrapolated);
+    CAPTURE(x.error_estimate);
+    CHECK(std::fabs(x.observed_orders[0].back() - 2) < 0.1);
+    CHECK(extrapolated < 0.01 * raw);
+    CHECK(x.error_estimate >= extrapolated);
+  }
+}
+
+TEST_CASE("midpoint subdivision keeps the polyhedral metric: flat tori stay exact, areas and angles kept") {
+  Surface t = flat_torus(0.3, 1.1, 3, 4, {0.1, 7, DiagonalPattern::random});
+  Surface s = midpoint_subdivide(midpoint_subdivide(t));
+  CHECK(s.complex.num_faces() == 16 * t.complex.num_faces());
+  // V' = V + E per step, E' = 2 E + 3 F.
+  const int V1 = t.complex.num_vertices + t.complex.num_edges(), E1 = 2 * t.complex.num_edges() + 3 * t.complex.num_faces();
+  CHECK(s.complex.num_vertices == V1 + E1);
+  s.complex.check_invariants();
+  auto o = omega_of(s);
+  CHECK(o.re(0, 0) == doctest::Approx(0.3).epsilon(1e-12));
+  CHECK(o.im(0, 0) == doctest::Approx(1.1).epsilon(1e-12));
+  // A curved embedded surface: the subdivided mesh is the same polyhedron, whose own Omega the
+  // finer cotan forms approach; the change is smaller than the distance to the smooth torus.
+  Surface g = torus_of_revolution(2, 1, 12, 6);
+  Surface g1 = midpoint_subdivide(g);
+  double d = distance(omega_of(g), omega_of(g1));
+  CHECK(d > 0);
+  CHECK(d < distance(omega_of(g), tau_matrix({0, 1 / std::sqrt(3.0)})));
+}
