@@ -97,7 +97,8 @@ int cmd_generate_family(int argc, char** argv) {
   } else {
     throw Error(ErrorCode::usage, "--levels is available for torus and hyperelliptic", kind);
   }
-  if (levels == 1 && kind == "hyperelliptic") {
+  auto has_ext = [&](const char* e) { return out.size() > 4 && out.compare(out.size() - 4, 4, e) == 0; };
+  if (levels == 1 && (kind == "hyperelliptic" || has_ext(".off") || has_ext(".pmi"))) {
     write_one(family[0], out);
     return 0;
   }

@@ -12,5 +12,7 @@ bool is_generate_family(int argc, char** argv);
 int cmd_generate_family(int argc, char** argv);
 /// extrapolate MESH1 MESH2 ... [--json] [--precision P] [--orders 2,4,6] [--subdivide K]
 int cmd_extrapolate(int argc, char** argv);
+/// reference --check [--file F] [--max-faces N] | reference --write DIR [--sage FILE]
+int cmd_reference_table(int argc, char** argv);
 
 }  // namespace pm::cli

@@ -15,6 +15,7 @@
 #include "doubling/punch.hpp"
 #include "generate/reference_surfaces.hpp"
 #include "cmd_reference.hpp"
+#include "generate/subdivide.hpp"
 #include "mesh/load.hpp"
 #include "pipeline/analysis.hpp"
 #include "reduce/compare.hpp"
@@ -217,9 +218,14 @@ int run_period(const Args& a, const std::vector<Surface>& surfaces, const std::s
 int cmd_period(const Args& a) {
   check_known(a, {"--method", "--json", "--precision", "--solver", "--intrinsic-delaunay", "--no-double", "--cycles",
                   "--dump", "--triangulate", "--punch", "--punch-radius", "--punch-euclidean", "--root", "--quiet",
-                  "--exact-input", "--verify", "--certify", "--no-error-estimate", "--digits"});
+                  "--exact-input", "--verify", "--certify", "--no-error-estimate", "--digits", "--subdivide"});
   if (a.positional.size() != 1) throw Error(ErrorCode::usage, "period needs exactly one MESH");
-  return run_period(a, load_input(a, a.positional[0], false), a.positional[0]);
+  std::vector<Surface> surfaces = load_input(a, a.positional[0], false);
+  const int subdivide = int_arg(a, "--subdivide", 0);  // midpoint subdivision keeps the polyhedral metric
+  if (subdivide < 0 || subdivide > 6) throw Error(ErrorCode::usage, "--subdivide must be in [0, 6]");
+  for (auto& s : surfaces)
+    for (int k = 0; k < subdivide; ++k) s = midpoint_subdivide(s);
+  return run_period(a, surfaces, a.positional[0]);
 }
 
 int cmd_topology(const Args& a) {
@@ -405,6 +411,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "generate" && pm::cli::is_generate_family(argc - 2, argv + 2)) return pm::cli::cmd_generate_family(argc - 2, argv + 2);
     if (cmd == "extrapolate") return pm::cli::cmd_extrapolate(argc - 2, argv + 2);
+    if (cmd == "reference") return pm::cli::cmd_reference_table(argc - 2, argv + 2);
     Args a = parse_args(argc, argv, 2);
     if (cmd == "period") return cmd_period(a);
     if (cmd == "topology") return cmd_topology(a);

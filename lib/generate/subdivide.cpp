@@ -1,6 +1,8 @@
 // Midpoint subdivision. Proof: proofs/extrapolation.md, "Midpoint subdivision".
 #include "generate/subdivide.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
 
 namespace pm {
@@ -73,7 +75,10 @@ Surface midpoint_subdivide(const Surface& s) {
   }
   out.complex = std::move(n);
   out.input_vertex = s.input_vertex;
-  out.input_vertex.resize(V + E, -1);
+  std::int64_t next = 0;
+  for (auto v : s.input_vertex) next = std::max<std::int64_t>(next, v + 1);
+  out.input_vertex.resize(V);
+  for (int e = 0; e < E; ++e) out.input_vertex.push_back(next + e);
   out.input_face.resize(4 * F);
   for (int f = 0; f < 4 * F; ++f) out.input_face[f] = f / 4 < (int)s.input_face.size() ? s.input_face[f / 4] : f / 4;
   out.notes = s.notes;

@@ -10,8 +10,8 @@ namespace pm {
 /// corner triangle at corner c of old face f, 4f + 3 the middle one; orientation kept. The
 /// polyhedral metric is unchanged: intrinsic squared lengths become l²/4 (halves) and l_opp²/4
 /// (midsegments), exactly; embedded positions of midpoints are (p + q) / 2 (rounded once).
-/// input_vertex / input_face: old vertices keep theirs, new ones get -1 (vertex) and the old face's
-/// (face). Error(usage) when the result would exceed 2^30 half-edges.
+/// input_vertex / input_face: old vertices keep theirs, the midpoint of edge e gets
+/// (1 + the largest old one) + e; each new face carries its old face's. Error(usage) when the result would exceed 2^30 half-edges.
 Surface midpoint_subdivide(const Surface& surface);
 
 }  // namespace pm
