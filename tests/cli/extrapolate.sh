@@ -53,6 +53,17 @@ if expect_status cmpf 0 && "$PY" -c "
 import json; d=json.load(open('$WORK/cmpf.out')); assert float(d['distance']) < 1e-9, d['distance']
 "; then pass "flat torus subdivided and extrapolated: still tau = 0.3 + 1.1i"; else fail "flat torus subdivided"; fi
 
+run psub period "$WORK/flat.pmi" --subdivide 1 --json --quiet
+if expect_status psub 0 && "$PY" -c "
+import json; c=json.load(open('$WORK/psub.out'))['components'][0]
+assert c['faces'] == 72, c['faces']
+"; then pass "period --subdivide 1: 4x the faces"; else fail "period --subdivide"; fi
+cp "$WORK/psub.out" "$WORK/psub.json"
+run cmpp compare "$WORK/psub.json" "$WORK/flat_ref.json" --json
+if expect_status cmpp 0 && "$PY" -c "
+import json; d=json.load(open('$WORK/cmpp.out')); assert float(d['distance']) < 1e-9, d['distance']
+"; then pass "period --subdivide 1 of a flat torus: tau = 0.3 + 1.1i"; else fail "period --subdivide: tau"; fi
+
 run hyp generate hyperelliptic --branch "0,0;1,0;2,0;3,0;5,0" --faces 3000 -o "$WORK/h.pmi"
 if expect_status hyp 0 && grep -q "faces" "$WORK/hyp.err"; then
   F=$(sed -n 's/.*, \([0-9]*\) faces).*/\1/p' "$WORK/hyp.err")
