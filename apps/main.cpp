@@ -50,10 +50,11 @@ period options:
   --cycles FILE               use your own basis: one closed vertex walk per line (input numbering)
   --dump DIR                  write H, W, S, intersection matrix, closed cochains, harmonic forms
   --triangulate               fan-triangulate polygons instead of rejecting them
+  --weld-tolerance T          STL: weld corners within T in each coordinate (default 0: equal ones)
   --punch V1,V2,.. --punch-radius R [--punch-euclidean]   punch holes around vertices, then double
   --root V                    base vertex of the greedy loops
   --quiet                     no progress messages
-MESH formats: .off .obj .ply (ascii/binary) .pmi (intrinsic, docs/intrinsic-format.md)
+MESH formats: .off .obj .ply (ascii/binary) .stl (ascii/binary) .pmi (intrinsic, docs/intrinsic-format.md)
 )";
 
 struct Args {
@@ -154,6 +155,8 @@ std::vector<Surface> load_input(const Args& a, const std::string& path, bool all
   LoadOptions lo;
   lo.triangulate = a.has("--triangulate");
   lo.allow_nonorientable = allow_nonorientable;
+  lo.keep_decimal_text = a.has("--exact-input");  // exact input parses the decimal text
+  lo.weld_tolerance = number_arg(a, "--weld-tolerance", 0.0);
   std::vector<Surface> surfaces = load_surfaces(path, lo);
   if (a.has("--punch")) {
     if (surfaces.size() != 1) throw Error(ErrorCode::usage, "--punch needs a mesh with one component", path);
@@ -220,7 +223,8 @@ int run_period(const Args& a, const std::vector<Surface>& surfaces, const std::s
 int cmd_period(const Args& a) {
   check_known(a, {"--method", "--json", "--precision", "--solver", "--intrinsic-delaunay", "--no-double", "--cycles",
                   "--dump", "--triangulate", "--punch", "--punch-radius", "--punch-euclidean", "--root", "--quiet",
-                  "--exact-input", "--verify", "--certify", "--no-error-estimate", "--digits", "--subdivide"});
+                  "--exact-input", "--verify", "--certify", "--no-error-estimate", "--digits", "--subdivide",
+                  "--weld-tolerance"});
   if (a.positional.size() != 1) throw Error(ErrorCode::usage, "period needs exactly one MESH");
   std::vector<Surface> surfaces = load_input(a, a.positional[0], false);
   const int subdivide = int_arg(a, "--subdivide", 0);  // midpoint subdivision keeps the polyhedral metric
@@ -231,7 +235,7 @@ int cmd_period(const Args& a) {
 }
 
 int cmd_topology(const Args& a) {
-  check_known(a, {"--json", "--triangulate", "--root", "--quiet", "--cycles"});
+  check_known(a, {"--json", "--triangulate", "--root", "--quiet", "--cycles", "--weld-tolerance"});
   if (a.positional.size() != 1) throw Error(ErrorCode::usage, "topology needs exactly one MESH");
   std::vector<Surface> surfaces = load_input(a, a.positional[0], true);
   AnalysisOptions opt;
@@ -246,10 +250,11 @@ int cmd_topology(const Args& a) {
 }
 
 int cmd_validate(const Args& a) {
-  check_known(a, {"--triangulate"});
+  check_known(a, {"--triangulate", "--weld-tolerance"});
   if (a.positional.size() != 1) throw Error(ErrorCode::usage, "validate needs exactly one MESH");
   LoadOptions lo;
   lo.triangulate = a.has("--triangulate");
+  lo.weld_tolerance = number_arg(a, "--weld-tolerance", 0.0);
   std::vector<Error> problems = validate_file(a.positional[0], lo);
   for (const auto& e : problems) std::cout << e.what() << "\n";
   if (problems.empty()) {
@@ -330,18 +335,7 @@ std::vector<std::vector<double>> number_groups(const std::string& option, const 
   return groups;
 }
 
-void write_surface(const Surface& s, const std::string& path) {
-  auto ends = [&](const char* ext) {
-    std::string e = ext;
-    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
-  };
-  if (ends(".pmi")) write_pmi(path, s);
-  else if (!s.embedded()) throw Error(ErrorCode::usage, "an intrinsic surface can only be written as .pmi", path);
-  else if (ends(".off")) write_off(path, s);
-  else if (ends(".obj")) write_obj(path, s);
-  else if (ends(".ply")) write_ply(path, s);
-  else throw Error(ErrorCode::usage, "output must end in .off, .obj, .ply or .pmi", path);
-}
+void write_surface(const Surface& s, const std::string& path) { write_mesh(path, s); }
 
 int cmd_generate(const Args& a) {
   check_known(a, {"-o", "--tau-re", "--tau-im", "--n", "--m", "--jitter", "--seed", "--shear", "--R", "--r", "--genus",

@@ -6,6 +6,9 @@
 # synthetic: genus_surface(g, res) for g = 2 (res 23 52 74 117 165) and g = 3 (res 19 42 59 94 133),
 #            written once as binary PLY to /tmp/pm_bench_g<g>_r<res>.ply, then measured.
 # real:      every /work/shared/meshes/**/*.{off,obj,ply} (skipped when the directory is absent).
+# cli:       `periodmatrix topology MESH --json` (read + validate + homology + basis) on the 1.66M-face
+#            genus-2 OFF of bench/make_big_mesh.sh, for each binary of $CLI_BINS (default: the build's),
+#            alternating, RUNS times; min wall, min CPU (user + sys) and max RSS of each. BIG=path overrides.
 # Times are "CPU / wall" seconds of this process (single-threaded code: CPU is the undisturbed
 # cost on a shared machine). Every measurement runs RUNS (default 3) times, each in a fresh process; the table shows the
 # minimum of each column over the runs (the machine is shared, the minimum is the least disturbed).
@@ -48,6 +51,27 @@ if [[ $WHAT == synthetic || $WHAT == all ]]; then
       "$(cw read "$m")" "$(cw load "$m")" "$(cw homology "$m")" "$(cw basis "$m")" \
       "$topo_cpu" "$topo_wall" "$(field peak_mib "$m")"
   done
+fi
+
+if [[ $WHAT == cli ]]; then
+  BIG=${BIG:-/work/big/pretzel_1.66M.off}
+  [[ -s $BIG ]] || bench/make_big_mesh.sh "$BUILD/bin/periodmatrix" "$BIG"
+  read -r -a bins <<<"${CLI_BINS:-$BUILD/bin/periodmatrix}"
+  declare -A wall cpu rss
+  for ((i = 0; i < RUNS; i++)); do
+    for b in "${bins[@]}"; do
+      out=$( { /usr/bin/time -f "%e %U %S %M" "$b" topology "$BIG" --json >/dev/null; } 2>&1 | tail -1)
+      read -r w u s m <<<"$out"
+      c=$(echo "$u + $s" | bc -l)
+      [[ -z ${wall[$b]:-} ]] || (( $(echo "$w < ${wall[$b]}" | bc -l) )) && wall[$b]=$w
+      [[ -z ${cpu[$b]:-} ]] || (( $(echo "$c < ${cpu[$b]}" | bc -l) )) && cpu[$b]=$c
+      [[ -z ${rss[$b]:-} ]] || (( m > ${rss[$b]} )) && rss[$b]=$m
+    done
+  done
+  echo "| binary | min wall s | min CPU s (user + sys) | peak RSS MiB |"
+  echo "|---|---|---|---|"
+  for b in "${bins[@]}"; do printf '| %s | %s | %s | %.0f |\n' "$b" "${wall[$b]}" "${cpu[$b]}" "$(echo "${rss[$b]} / 1024" | bc -l)"; done
+  exit 0
 fi
 
 if [[ ($WHAT == real || $WHAT == all) ]]; then

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/halfedge_order.hpp"
 
 namespace pm {
 
@@ -33,8 +34,38 @@ void Complex::check_invariants() const {
   }
 }
 
+std::vector<int> halfedges_by_edge_key(int num_vertices, const std::vector<std::array<int, 3>>& faces) {
+  const int H = 3 * static_cast<int>(faces.size());
+  auto lo = [&](int h) { return std::min(faces[h / 3][h % 3], faces[h / 3][(h % 3 + 1) % 3]); };
+  auto hi = [&](int h) { return std::max(faces[h / 3][h % 3], faces[h / 3][(h % 3 + 1) % 3]); };
+  std::vector<int> start(num_vertices + 1, 0), order(H);
+  for (int h = 0; h < H; ++h) ++start[lo(h) + 1];
+  for (int v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  {
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (int h = 0; h < H; ++h) order[next[lo(h)]++] = h;  // increasing h within each run
+  }
+  for (int v = 0; v < num_vertices; ++v)
+    if (start[v + 1] - start[v] > 1)
+      std::sort(order.begin() + start[v], order.begin() + start[v + 1], [&](int a, int b) {
+        const int ha = hi(a), hb = hi(b);
+        return ha != hb ? ha < hb : a < b;
+      });
+  return order;
+}
+
 Complex build_complex(int num_vertices, const std::vector<std::array<int, 3>>& faces,
                       bool allow_nonorientable) {
+  const int F = static_cast<int>(faces.size());
+  for (int f = 0; f < F; ++f)
+    for (int v : faces[f])
+      if (v < 0 || v >= num_vertices)
+        throw Error(ErrorCode::index_out_of_range, "vertex index out of range", "face " + std::to_string(f));
+  return build_complex_sorted(num_vertices, faces, halfedges_by_edge_key(num_vertices, faces), allow_nonorientable);
+}
+
+Complex build_complex_sorted(int num_vertices, const std::vector<std::array<int, 3>>& faces,
+                             const std::vector<int>& order, bool allow_nonorientable) {
   Complex c;
   c.num_vertices = num_vertices;
   const int F = static_cast<int>(faces.size());
@@ -48,54 +79,58 @@ Complex build_complex(int num_vertices, const std::vector<std::array<int, 3>>& f
         throw Error(ErrorCode::index_out_of_range, "vertex index out of range", "face " + std::to_string(f));
       c.he_vertex[3 * f + i] = v;
     }
-  // Sort half-edges by the packed key (min vertex, max vertex) and then by index, so the two
-  // sides of an edge are adjacent. Packed 64-bit keys keep the sort cheap at 1M faces.
-  std::vector<std::pair<std::uint64_t, int>> order(3 * F);
-  for (int h = 0; h < 3 * F; ++h) {
-    std::uint64_t a = static_cast<std::uint32_t>(c.tail(h)), b = static_cast<std::uint32_t>(c.head(h));
-    order[h] = {std::min(a, b) << 32 | std::max(a, b), h};
-  }
-  std::sort(order.begin(), order.end());
+  if (static_cast<int>(order.size()) != 3 * F) throw Error(ErrorCode::internal, "build_complex_sorted: order size");
+  // `order` lists half-edges by (min vertex, max vertex, index), so the two sides of an edge are
+  // adjacent and the first of a run is its smallest half-edge.
+  auto key = [&](int h) {
+    const std::uint64_t a = static_cast<std::uint32_t>(c.tail(h)), b = static_cast<std::uint32_t>(c.head(h));
+    return std::min(a, b) << 32 | std::max(a, b);
+  };
   auto pair_of = [](std::uint64_t k) {
     return std::pair<int, int>(static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffu));
   };
-  std::vector<std::pair<int, int>> edges;  // (first half-edge, second or -1)
-  edges.reserve(3 * F / 2 + 1);
   for (size_t i = 0; i < order.size();) {
-    size_t j = i;
-    while (j < order.size() && order[j].first == order[i].first) ++j;
-    int a = order[i].second;
+    const std::uint64_t k = key(order[i]);
+    size_t j = i + 1;
+    while (j < order.size() && key(order[j]) == k) ++j;
+    if (i > 0 && key(order[i - 1]) > k) throw Error(ErrorCode::internal, "build_complex_sorted: half-edges not sorted");
+    int a = order[i];
     if (j - i > 2) {
-      auto k = pair_of(order[i].first);
+      auto p = pair_of(k);
       throw Error(ErrorCode::non_manifold_edge, "edge shared by more than two faces",
-                  "edge (" + std::to_string(k.first) + ", " + std::to_string(k.second) + ")");
+                  "edge (" + std::to_string(p.first) + ", " + std::to_string(p.second) + ")");
     }
-    int b = (j - i == 2) ? order[i + 1].second : -1;
+    int b = (j - i == 2) ? order[i + 1] : -1;
+    if (b >= 0 && b < a) throw Error(ErrorCode::internal, "build_complex_sorted: half-edges not sorted");
     if (b >= 0 && c.tail(a) == c.tail(b) && c.tail(a) != c.head(a)) {
-      if (allow_nonorientable) {
-        c.orientable = false;
-        edges.emplace_back(a, b);
-        i = j;
-        continue;
+      if (!allow_nonorientable) {
+        auto p = pair_of(k);
+        throw Error(ErrorCode::internal, "build_complex needs consistently oriented faces",
+                    "edge (" + std::to_string(p.first) + ", " + std::to_string(p.second) + ")");
       }
-      auto k = pair_of(order[i].first);
-      throw Error(ErrorCode::internal, "build_complex needs consistently oriented faces",
-                  "edge (" + std::to_string(k.first) + ", " + std::to_string(k.second) + ")");
+      c.orientable = false;
     }
-    edges.emplace_back(a, b);
+    // Provisionally: he_edge of both sides = the first side; numbered below.
+    c.he_edge[a] = a;
+    if (b >= 0) {
+      c.he_edge[b] = a;
+      c.he_twin[a] = b;
+      c.he_twin[b] = a;
+    }
     i = j;
   }
   // Number edges in order of their first half-edge, so numbering follows face order.
-  std::sort(edges.begin(), edges.end());
-  c.edge_halfedge.resize(edges.size());
-  for (size_t e = 0; e < edges.size(); ++e) {
-    auto [a, b] = edges[e];
-    c.edge_halfedge[e] = a;
-    c.he_edge[a] = static_cast<int>(e);
-    if (b >= 0) {
-      c.he_edge[b] = static_cast<int>(e);
-      c.he_twin[a] = b;
-      c.he_twin[b] = a;
+  int E = 0;
+  for (int h = 0; h < 3 * F; ++h)
+    if (c.he_edge[h] == h) ++E;
+  c.edge_halfedge.resize(E);
+  E = 0;
+  for (int h = 0; h < 3 * F; ++h) {
+    if (c.he_edge[h] == h) {
+      c.edge_halfedge[E] = h;
+      c.he_edge[h] = E++;
+    } else {
+      c.he_edge[h] = c.he_edge[c.he_edge[h]];  // its first side (smaller) is already numbered
     }
   }
   return c;

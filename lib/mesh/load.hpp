@@ -42,6 +42,10 @@ struct LoadOptions {
   /// STL only: weld corners whose coordinates differ by at most this much in each coordinate
   /// (chains included; 0 = exactly equal coordinates). Rule and guarantee: proofs/mesh.md, "Welding".
   double weld_tolerance = 0;
+  /// Keep the decimal text of every coordinate (Surface::position_text), which exact input
+  /// (AnalysisOptions::exact_input, --exact-input) parses exactly; without it the surfaces hold
+  /// only the nearest doubles, and loading is faster and smaller.
+  bool keep_decimal_text = false;
 };
 
 enum class MeshFormat { off, obj, ply, pmi, stl };
@@ -83,9 +87,10 @@ struct IntrinsicMesh {
 
 // ---- readers (lib/mesh/read_*.cpp). They check syntax, counts and PLY/OBJ index resolution;
 // ---- everything else is validation's job. They throw pm::Error.
-PolygonMesh read_off(std::string_view data);
-PolygonMesh read_obj(std::string_view data);
-PolygonMesh read_ply(std::string_view data);
+// keep_text: fill PolygonMesh::position_text with each coordinate's decimal text (text formats).
+PolygonMesh read_off(std::string_view data, bool keep_text = true);
+PolygonMesh read_obj(std::string_view data, bool keep_text = true);
+PolygonMesh read_ply(std::string_view data, bool keep_text = true);
 IntrinsicMesh read_pmi(std::string_view data);
 /// STL soup: facet k has vertices 3k, 3k+1, 3k+2 (weld_vertices merges them). keep_text keeps
 /// the decimal text of ASCII coordinates (for exact input).
@@ -112,6 +117,8 @@ std::string read_file_bytes(const std::string& path);
 /// One Surface per connected component (ordered by smallest input face), notes filled.
 /// Throws the first problem (see the stage order above).
 std::vector<Surface> surfaces_from_polygons(const PolygonMesh& mesh, const LoadOptions& options = {});
+/// Same, taking the mesh: its coordinates move into the surface when no vertex is dropped.
+std::vector<Surface> surfaces_from_polygons(PolygonMesh&& mesh, const LoadOptions& options = {});
 /// In-memory API: same validation on a triangle list (vertex indices 0-based).
 std::vector<Surface> surfaces_from_triangles(const std::vector<std::array<double, 3>>& positions,
                                              const std::vector<std::array<int, 3>>& faces,
@@ -135,7 +142,8 @@ std::vector<Error> validate_all(const IntrinsicMesh& mesh, const LoadOptions& op
 /// Reads and validates a file; a reader error is returned as the only element.
 std::vector<Error> validate_file(const std::string& path, const LoadOptions& options = {});
 
-/// Reads `path` (format by extension or magic) and validates it.
+/// Reads `path` (format by extension or magic) and validates it. The file's bytes are released
+/// once parsed, before validation.
 std::vector<Surface> load_surfaces(const std::string& path, const LoadOptions& options = {});
 /// Same on bytes in memory.
 std::vector<Surface> load_surfaces_from_bytes(std::string_view data, MeshFormat format,

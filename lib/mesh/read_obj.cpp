@@ -11,7 +11,7 @@ namespace pm {
 
 using mesh_detail::TextScanner;
 
-PolygonMesh read_obj(std::string_view data) {
+PolygonMesh read_obj(std::string_view data, bool keep_text) {
   TextScanner in(data, '#');
   PolygonMesh m;
   bool any_token = false;
@@ -35,10 +35,10 @@ PolygonMesh read_obj(std::string_view data) {
           throw Error(ErrorCode::bad_token, "vertex " + std::to_string(v) + " has fewer than 3 coordinates", in.where());
         }
         if (!mesh_detail::parse_double(t, p[k])) in.bad(t, "a coordinate of vertex " + std::to_string(v));
-        text[k] = std::string(t);
+        if (keep_text) text[k] = std::string(t);
       }
       m.positions.push_back(p);
-      m.position_text.push_back(std::move(text));
+      if (keep_text) m.position_text.push_back(std::move(text));
     } else if (kw == "f") {
       const std::int64_t f = m.num_faces();
       const std::int64_t defined = static_cast<std::int64_t>(m.positions.size());

@@ -11,7 +11,7 @@ namespace pm {
 
 using mesh_detail::TextScanner;
 
-PolygonMesh read_off(std::string_view data) {
+PolygonMesh read_off(std::string_view data, bool keep_text) {
   TextScanner in(data, '#');
   std::string_view t = in.token();
   if (t.empty()) throw Error(ErrorCode::empty_file, "the OFF file has no content");
@@ -33,7 +33,7 @@ PolygonMesh read_off(std::string_view data) {
 
   PolygonMesh m;
   m.positions.resize(V);
-  m.position_text.resize(V);
+  if (keep_text) m.position_text.resize(V);
   for (std::int64_t v = 0; v < V; ++v) {
     for (int k = 0; k < 3; ++k) {
       t = in.token();
@@ -42,7 +42,7 @@ PolygonMesh read_off(std::string_view data) {
                     "file ends in vertex " + std::to_string(v) + " of " + std::to_string(V),
                     "vertex " + std::to_string(v));
       if (!mesh_detail::parse_double(t, m.positions[v][k])) in.bad(t, "a coordinate of vertex " + std::to_string(v));
-      m.position_text[v][k] = std::string(t);
+      if (keep_text) m.position_text[v][k] = std::string(t);
     }
     in.next_line();
   }

@@ -154,4 +154,35 @@ for file in torus_off_double torus_ascii_stl_128 torus_binary_stl_double; do
   fi
 done
 check_surface genus2 genus --genus 2 --resolution 6
+
+# generate writes binary STL by extension; --weld-tolerance welds corners that differ in the last bits
+run gen_stl generate genus --genus 2 --resolution 6 -o "$WORK/g2.stl"
+run topo_gen_stl topology "$WORK/g2.stl" --json
+run topo_gen_off topology "$WORK/genus2.off" --json
+if expect_status gen_stl 0 && expect_status topo_gen_stl 0 && expect_status topo_gen_off 0; then
+  [ "$(counts "$WORK/topo_gen_stl.out")" = "$(counts "$WORK/topo_gen_off.out")" ] \
+    && pass "generate -o .stl (binary) reads back with the OFF's V, E, F and genus" || fail "generate -o .stl: counts differ"
+fi
+"$PY" - "$WORK/genus2_ascii.stl" "$WORK/jittered.stl" <<'EOF2'
+import sys
+k = 0
+out = []
+for line in open(sys.argv[1]):
+    w = line.split()
+    if w and w[0] == "vertex":
+        d = (k % 7) * 1e-12
+        k += 1
+        line = "vertex %.17g %.17g %.17g\n" % (float(w[1]) + d, float(w[2]) - d, float(w[3]) + d)
+    out.append(line)
+open(sys.argv[2], "w").write("".join(out))
+EOF2
+run topo_jit topology "$WORK/jittered.stl" --json --weld-tolerance 1e-10
+if expect_status topo_jit 0; then
+  [ "$(counts "$WORK/topo_jit.out")" = "$(counts "$WORK/topo_gen_off.out")" ] \
+    && pass "--weld-tolerance 1e-10 welds a jittered STL back to the OFF's V, E, F and genus" \
+    || fail "--weld-tolerance: counts $(counts "$WORK/topo_jit.out") vs $(counts "$WORK/topo_gen_off.out")"
+fi
+run topo_jit_exact topology "$WORK/jittered.stl" --json
+[ "$RC" -ne 0 ] || [ "$(counts "$WORK/topo_jit_exact.out")" != "$(counts "$WORK/topo_gen_off.out")" ] \
+  && pass "without a tolerance the jittered corners stay apart" || fail "exact welding merged jittered corners"
 finish

@@ -238,3 +238,20 @@ TEST_CASE("format detection") {
   expect_error([] { detect_format("x.xyz", "hello"); }, ErrorCode::unsupported_format);
   expect_error([] { load_surfaces("/nonexistent/dir/file.off"); }, ErrorCode::io);
 }
+
+TEST_CASE("decimal text is kept only when asked for (keep_decimal_text, for exact input)") {
+  const std::string path = temp_path("text.off");
+  std::ofstream(path) << tetra_off();
+  auto plain = load_surfaces(path);
+  REQUIRE(plain.size() == 1);
+  CHECK(plain[0].position_text.empty());
+  LoadOptions o;
+  o.keep_decimal_text = true;
+  auto with_text = load_surfaces(path, o);
+  REQUIRE(with_text.size() == 1);
+  REQUIRE(with_text[0].position_text.size() == 4);
+  CHECK(with_text[0].position_text[1][0] == "1.7");
+  CHECK(with_text[0].position_text[3][2] == "-4.05");
+  CHECK(with_text[0].positions == plain[0].positions);
+  CHECK(with_text[0].complex.he_vertex == plain[0].complex.he_vertex);
+}

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "../fuzz/mesh_invariants.hpp"
+#include "core/halfedge_order.hpp"
 #include "mesh_test_util.hpp"
 
 using namespace pm;
@@ -260,4 +261,49 @@ TEST_CASE("round trip PMI: embedded surface as exact squared lengths; intrinsic 
   CHECK(r2[0].edge_sq_lengths == r[0].edge_sq_lengths);
   CHECK(r2[0].complex.he_vertex == r[0].complex.he_vertex);
   CHECK(r2[0].complex.he_edge == r[0].complex.he_edge);
+}
+
+TEST_CASE("halfedges_by_edge_key is the sort by (min, max, index); build_complex_sorted glues as build_complex") {
+  // Random triangles over few vertices (many equal keys, runs of every length).
+  std::uint64_t state = 12345;
+  auto next = [&](int n) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<int>((state >> 33) % n);
+  };
+  const int V = 40;
+  std::vector<std::array<int, 3>> faces;
+  while (faces.size() < 500) {
+    std::array<int, 3> t{next(V), next(V), next(V)};
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) faces.push_back(t);
+  }
+  std::vector<std::pair<std::uint64_t, int>> reference;
+  for (int h = 0; h < 3 * static_cast<int>(faces.size()); ++h) {
+    const std::uint64_t a = faces[h / 3][h % 3], b = faces[h / 3][(h % 3 + 1) % 3];
+    reference.emplace_back(std::min(a, b) << 32 | std::max(a, b), h);
+  }
+  std::sort(reference.begin(), reference.end());
+  const std::vector<int> order = halfedges_by_edge_key(V, faces);
+  REQUIRE(order.size() == reference.size());
+  bool same = true;
+  for (std::size_t i = 0; i < order.size(); ++i) same &= order[i] == reference[i].second;
+  CHECK(same);
+  // An increasing renumbering (v -> 3v + 1 among 3V + 1 vertices) keeps the order.
+  std::vector<std::array<int, 3>> spread = faces;
+  for (auto& t : spread)
+    for (int& v : t) v = 3 * v + 1;
+  CHECK(halfedges_by_edge_key(3 * V + 1, spread) == order);
+  // On a manifold surface the sorted path and build_complex agree.
+  Surface s = grid_torus_like_disc(5);
+  std::vector<std::array<int, 3>> tri;
+  for (int t = 0; t < s.complex.num_faces(); ++t)
+    tri.push_back({s.complex.he_vertex[3 * t], s.complex.he_vertex[3 * t + 1], s.complex.he_vertex[3 * t + 2]});
+  const Complex a = build_complex(s.complex.num_vertices, tri);
+  const Complex b = build_complex_sorted(s.complex.num_vertices, tri, halfedges_by_edge_key(s.complex.num_vertices, tri));
+  CHECK(a.he_twin == b.he_twin);
+  CHECK(a.he_edge == b.he_edge);
+  CHECK(a.edge_halfedge == b.edge_halfedge);
+  CHECK(a.he_twin == s.complex.he_twin);
+  std::vector<int> shuffled = halfedges_by_edge_key(s.complex.num_vertices, tri);
+  std::reverse(shuffled.begin(), shuffled.end());
+  expect_error([&] { build_complex_sorted(s.complex.num_vertices, tri, shuffled); }, ErrorCode::internal);
 }
