@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
     } orders[] = {{"amd", pm::FillOrdering::amd},
                   {"metis", pm::FillOrdering::metis},
                   {"nesdis", pm::FillOrdering::nesdis},
-                  {"cholmod_default", pm::FillOrdering::cholmod_default}};
+                  {"cholmod_default", pm::FillOrdering::cholmod_default},
+                  {"bfs_nd", pm::FillOrdering::bfs_nd}};
     for (int rep = 0; rep < repeats; ++rep) {
       {  // the baseline
         double t0 = now();

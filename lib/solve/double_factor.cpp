@@ -8,6 +8,7 @@
 #endif
 
 #include "core/error.hpp"
+#include "solve/nested_dissection.hpp"
 #include "solve/threads.hpp"
 
 namespace pm {
@@ -24,9 +25,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 /// pinned Laplacian, in compressed columns, in O(E + n): one counting pass, one fill pass, and an
 /// insertion sort of each column (a column holds the vertex's later neighbours: a handful).
 SparseD pinned_lower_triangle(int num_vertices, const std::vector<std::array<int, 2>>& edges,
-                              const std::vector<double>& weights, int pinned) {
+                              const std::vector<double>& weights, int pinned,
+                              const std::vector<int>& position) {
   const int m = num_vertices - 1;
-  auto reduced = [pinned](int v) { return v < pinned ? v : v - 1; };
+  auto reduced = [&position](int v) { return position[v]; };
   SparseD A(m, m);
   std::vector<int> next(m + 1, 0);
   std::size_t off = 0;
@@ -95,9 +97,10 @@ SparseD pinned_lower_triangle(int num_vertices, const std::vector<std::array<int
 }
 
 #ifdef PM_HAVE_CHOLMOD
-/// The ordering `automatic` picks for an (n-1)-vertex pinned Laplacian of a surface mesh: the one
-/// with the least measured analyse + factor time at that size (bench/RESULTS.md, "Orderings").
-FillOrdering automatic_ordering(int /*n*/) { return FillOrdering::amd; }
+/// The ordering `automatic` picks for the pinned Laplacian of a surface mesh: the one with the
+/// least measured analyse + factor time (bench/RESULTS.md, "Orderings": BFS nested dissection won
+/// at 106k and 1.66M faces; METIS and NESDIS order 3-10x slower, AMD fills 1.2x more).
+FillOrdering automatic_ordering(int /*n*/) { return FillOrdering::bfs_nd; }
 
 const char* ordering_name(int cholmod_ordering) {
   switch (cholmod_ordering) {
@@ -147,34 +150,75 @@ bool DoubleLaplacianFactor::factor(int num_vertices, const std::vector<std::arra
   factor_flops_ = 0;
   const int m = num_vertices - 1;
   auto t0 = std::chrono::steady_clock::now();
-  SparseD A = pinned_lower_triangle(num_vertices, edges, weights, pinned);
+  position_.resize(num_vertices);
+  for (int v = 0; v < num_vertices; ++v) position_[v] = v < pinned ? v : v == pinned ? -1 : v - 1;
+  FillOrdering ord = options.ordering;
+#ifdef PM_HAVE_CHOLMOD
+  const bool use_cholmod = num_vertices > options.cholmod_threshold;
+  if (ord == FillOrdering::automatic) ord = automatic_ordering(m);
+#else
+  const bool use_cholmod = false;
+#endif
+  double nd_seconds = 0;
+  if (use_cholmod && ord == FillOrdering::bfs_nd) {
+    // Our own ordering: rows permuted before assembly, CHOLMOD told to keep the order.
+    std::vector<int> start(m + 1, 0), adj;
+    for (const auto& [u, v] : edges)
+      if (u != pinned && v != pinned) {
+        ++start[position_[u] + 1];
+        ++start[position_[v] + 1];
+      }
+    for (int i = 0; i < m; ++i) start[i + 1] += start[i];
+    adj.resize(start[m]);
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (const auto& [u, v] : edges)
+      if (u != pinned && v != pinned) {
+        adj[next[position_[u]]++] = position_[v];
+        adj[next[position_[v]]++] = position_[u];
+      }
+    std::vector<int> order = bfs_nested_dissection(m, start, adj);
+    std::vector<int> rank(m);
+    for (int k = 0; k < m; ++k) rank[order[k]] = k;
+    for (int v = 0; v < num_vertices; ++v)
+      if (position_[v] >= 0) position_[v] = rank[position_[v]];
+    nd_seconds = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+  }
+  SparseD A = pinned_lower_triangle(num_vertices, edges, weights, pinned, position_);
   assemble_seconds_ = seconds_since(t0);
 
 #ifdef PM_HAVE_CHOLMOD
-  if (num_vertices > options.cholmod_threshold) {
+  if (use_cholmod) {
     BlasThreadScope blas(blas_threads_);
     impl_->cholmod = std::make_unique<Eigen::CholmodSupernodalLLT<SparseD, Eigen::Lower>>();
     cholmod_common& c = impl_->cholmod->cholmod();
-    FillOrdering ord = options.ordering == FillOrdering::automatic ? automatic_ordering(m) : options.ordering;
     if (ord != FillOrdering::cholmod_default) {
       c.nmethods = 1;
-      c.method[0].ordering = ord == FillOrdering::amd ? CHOLMOD_AMD : ord == FillOrdering::metis ? CHOLMOD_METIS : CHOLMOD_NESDIS;
+      c.method[0].ordering = ord == FillOrdering::amd      ? CHOLMOD_AMD
+                             : ord == FillOrdering::metis  ? CHOLMOD_METIS
+                             : ord == FillOrdering::nesdis ? CHOLMOD_NESDIS
+                                                           : CHOLMOD_NATURAL;
       c.postorder = 1;
     }
     t0 = std::chrono::steady_clock::now();
     impl_->cholmod->analyzePattern(A);
-    analyse_seconds_ = seconds_since(t0);
+    analyse_seconds_ = seconds_since(t0) + nd_seconds;
     t0 = std::chrono::steady_clock::now();
     impl_->cholmod->factorize(A);
     numeric_seconds_ = seconds_since(t0);
     if (impl_->cholmod->info() == Eigen::Success) {
       method_ = "cholmod-supernodal";
-      ordering_ = ordering_name(c.selected >= 0 ? c.method[c.selected].ordering : c.method[0].ordering);
+      ordering_ = ord == FillOrdering::bfs_nd
+                      ? "bfs-nd"
+                      : ordering_name(c.selected >= 0 ? c.method[c.selected].ordering : c.method[0].ordering);
       factor_nonzeros_ = static_cast<long>(c.lnz);
       factor_flops_ = c.fl;
       return true;
     }
     impl_->cholmod.reset();
+    if (ord == FillOrdering::bfs_nd)  // back to the natural numbering for SimplicialLDLT
+      for (int v = 0; v < num_vertices; ++v) position_[v] = v < pinned ? v : v == pinned ? -1 : v - 1;
+    A = pinned_lower_triangle(num_vertices, edges, weights, pinned, position_);
   }
 #endif
   impl_->ldlt =
@@ -208,8 +252,8 @@ void DoubleLaplacianFactor::solve(Eigen::MatrixXd& rhs) const {
   for (Eigen::Index c = 0; c < rhs.cols(); ++c) {
     const double* in = rhs.col(c).data();
     double* out = reduced.col(c).data();
-    std::copy(in, in + pinned_, out);
-    std::copy(in + pinned_ + 1, in + num_vertices_, out + pinned_);
+    for (int v = 0; v < num_vertices_; ++v)
+      if (position_[v] >= 0) out[position_[v]] = in[v];
   }
   Eigen::MatrixXd y;
 #ifdef PM_HAVE_CHOLMOD
@@ -224,9 +268,7 @@ void DoubleLaplacianFactor::solve(Eigen::MatrixXd& rhs) const {
   for (Eigen::Index c = 0; c < rhs.cols(); ++c) {
     const double* in = y.col(c).data();
     double* out = rhs.col(c).data();
-    std::copy(in, in + pinned_, out);
-    out[pinned_] = 0.0;
-    std::copy(in + pinned_, in + m, out + pinned_ + 1);
+    for (int v = 0; v < num_vertices_; ++v) out[v] = position_[v] >= 0 ? in[position_[v]] : 0.0;
   }
 }
 

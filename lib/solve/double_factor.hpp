@@ -24,6 +24,7 @@ enum class FillOrdering {
   metis,            ///< CHOLMOD_METIS
   nesdis,           ///< CHOLMOD_NESDIS
   cholmod_default,  ///< CHOLMOD's own choice (AMD, then METIS if AMD fills much)
+  bfs_nd,           ///< nested dissection by BFS level sets of the mesh graph (nested_dissection.hpp)
 };
 
 struct DoubleFactorOptions {
@@ -76,6 +77,7 @@ class DoubleLaplacianFactor {
   double factor_flops_ = 0;
   double assemble_seconds_ = 0, analyse_seconds_ = 0, numeric_seconds_ = 0;
   int num_vertices_ = 0, pinned_ = 0, blas_threads_ = 0;
+  std::vector<int> position_;  ///< [n] row of vertex v in the factored matrix (-1: pinned)
 };
 
 }  // namespace pm

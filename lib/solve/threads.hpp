@@ -1,6 +1,7 @@
 // periodmatrix: thread counts of the numeric layer. The library's own parallel loops (over
 // right-hand sides, over rows of MPFR residuals) split their index range into fixed blocks and
-// combine per-block results in block order, so their bits never depend on the thread count.
+// combine per-block results in block order, so their bits never depend on the thread count
+// (proofs/precision.md §6).
 // BLAS (OpenBLAS under CHOLMOD's supernodal factor) is set through its own API when present,
 // found at run time (dlsym), so any BLAS links.
 #pragma once

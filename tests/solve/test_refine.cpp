@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "solve/cg_solver.hpp"
 #include "solve/double_factor.hpp"
+#include "solve/nested_dissection.hpp"
 #include "solve/cholmod_solver.hpp"
 #include "solve/refine_solver.hpp"
 #include "solve/threads.hpp"
@@ -526,4 +527,63 @@ TEST_CASE("threads: parallel_for runs every index once and rethrows the first er
                                    if (i == 3 || i == 6) throw Error(ErrorCode::usage, "index " + std::to_string(i));
                                  }),
                     doctest::Contains("index 3"));
+}
+
+TEST_CASE("orderings: every fill-reducing ordering of the double factor solves the same system") {
+  auto L = bumpy_torus<double>(60, 36);
+  Mat<double> b = random_rhs<double>(L.num_vertices, 3, 5);
+  b.row(L.pinned).setZero();
+  const FillOrdering orders[] = {FillOrdering::amd, FillOrdering::metis, FillOrdering::nesdis,
+                                 FillOrdering::cholmod_default, FillOrdering::bfs_nd, FillOrdering::automatic};
+  Mat<double> reference;
+  for (FillOrdering o : orders) {
+    DoubleLaplacianFactor f;
+    DoubleFactorOptions fo;
+    fo.cholmod_threshold = 0;  // CHOLMOD when built; SimplicialLDLT (AMD) otherwise
+    fo.ordering = o;
+    REQUIRE(f.factor(L.num_vertices, L.edges, L.weights, L.pinned, fo));
+    Mat<double> x = b;
+    f.solve(x);
+    CHECK(x.row(L.pinned).isZero(0));
+    // The residual of the full pinned system, whatever the ordering.
+    Mat<double> r = L.apply(x) - b;
+    r.row(L.pinned).setZero();
+    CHECK(r.cwiseAbs().maxCoeff() <= 1e-10 * b.cwiseAbs().maxCoeff());
+    if (reference.size() == 0) reference = x;
+    CHECK((x - reference).cwiseAbs().maxCoeff() <= 1e-9 * reference.cwiseAbs().maxCoeff());
+    MESSAGE("ordering " << f.ordering() << ": lnz " << f.factor_nonzeros() << ", flops " << f.factor_flops());
+  }
+}
+
+TEST_CASE("orderings: BFS nested dissection returns a permutation, components included") {
+  // Two grids (30x20 and 7x5) side by side, not connected: every vertex exactly once.
+  std::vector<std::array<int, 2>> edges;
+  auto grid = [&](int base, int nx, int ny) {
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j) {
+        int v = base + i * ny + j;
+        if (i + 1 < nx) edges.push_back({v, v + ny});
+        if (j + 1 < ny) edges.push_back({v, v + 1});
+      }
+  };
+  grid(0, 30, 20);
+  grid(600, 7, 5);
+  const int n = 635;
+  std::vector<int> start(n + 1, 0), adj;
+  for (auto [u, v] : edges) ++start[u + 1], ++start[v + 1];
+  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+  adj.resize(start[n]);
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (auto [u, v] : edges) adj[next[u]++] = v, adj[next[v]++] = u;
+  for (int leaf : {1, 8, 64}) {
+    std::vector<int> order = bfs_nested_dissection(n, start, adj, leaf);
+    REQUIRE(order.size() == static_cast<std::size_t>(n));
+    std::vector<int> seen(n, 0);
+    for (int v : order) {
+      REQUIRE(v >= 0);
+      REQUIRE(v < n);
+      ++seen[v];
+    }
+    CHECK(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
+  }
 }
