@@ -11,6 +11,8 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
 #include <chrono>
+#include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -28,6 +30,13 @@ namespace {
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Process CPU seconds (all threads: BLAS may use both cores).
+double cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 }  // namespace
@@ -62,7 +71,7 @@ int main(int argc, char** argv) {
                   {"bfs_nd", pm::FillOrdering::bfs_nd}};
     for (int rep = 0; rep < repeats; ++rep) {
       {  // the baseline
-        double t0 = now();
+        double t0 = now(), c0 = cpu_now();
         std::vector<Eigen::Triplet<double, int>> trip;
         trip.reserve(12 * static_cast<size_t>(c.num_faces()));
         auto red = [](int v) { return v - 1; };  // vertex 0 pinned
@@ -89,12 +98,12 @@ int main(int argc, char** argv) {
         Eigen::MatrixXd b = rhs.bottomRows(m);
         Eigen::MatrixXd x = llt.solve(b);
         double t4 = now();
-        std::printf("ordering=baseline_triplets repeat=%d assemble_s=%.3f analyse_s=%.3f factor_s=%.3f solve_s=%.3f total_s=%.3f lnz=%.0f flops=%.3e\n",
-                    rep, t1 - t0, t2 - t1, t3 - t2, t4 - t3, t4 - t0, llt.cholmod().lnz, llt.cholmod().fl);
+        std::printf("ordering=baseline_triplets repeat=%d assemble_s=%.3f analyse_s=%.3f factor_s=%.3f solve_s=%.3f total_s=%.3f total_cpu=%.3f lnz=%.0f flops=%.3e\n",
+                    rep, t1 - t0, t2 - t1, t3 - t2, t4 - t3, t4 - t0, cpu_now() - c0, llt.cholmod().lnz, llt.cholmod().fl);
       }
       for (const auto& o : orders) {
         if (only_baseline) break;
-        double t0 = now();
+        double t0 = now(), c0 = cpu_now();
         pm::DoubleLaplacianFactor f;
         pm::DoubleFactorOptions fo;
         fo.cholmod_threshold = 0;
@@ -104,9 +113,9 @@ int main(int argc, char** argv) {
         Eigen::MatrixXd x = rhs;
         f.solve(x);
         double t2 = now();
-        std::printf("ordering=%s chosen=%s repeat=%d assemble_s=%.3f analyse_s=%.3f factor_s=%.3f solve_s=%.3f total_s=%.3f lnz=%ld flops=%.3e\n",
+        std::printf("ordering=%s chosen=%s repeat=%d assemble_s=%.3f analyse_s=%.3f factor_s=%.3f solve_s=%.3f total_s=%.3f total_cpu=%.3f lnz=%ld flops=%.3e\n",
                     o.name, f.ordering().c_str(), rep, f.assemble_seconds(), f.analyse_seconds(), f.numeric_seconds(),
-                    t2 - t1, t2 - t0, f.factor_nonzeros(), f.factor_flops());
+                    t2 - t1, t2 - t0, cpu_now() - c0, f.factor_nonzeros(), f.factor_flops());
       }
     }
   } catch (const pm::Error& e) {

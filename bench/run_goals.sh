@@ -18,9 +18,10 @@ for ((i = 0; i < RUNS; i++)); do
   read -r dw du ds dm <<<"$(t "$PM" period "$MESH" --json --quiet $EXTRA)"
   bl=$("$BO" "$MESH" 1 baseline | grep baseline_triplets)
   bt=$(sed 's/.*total_s=\([^ ]*\).*/\1/' <<<"$bl")
+  bc_=$(sed 's/.*total_cpu=\([^ ]*\).*/\1/' <<<"$bl")
   read -r hw hu hs hm <<<"$(t "$PM" period "$MESH" --json --quiet --precision 256 $EXTRA)"
   read -r tw tu ts tm <<<"$(t "$PM" topology "$MESH" --json)"
-  printf 'run %d load %s | period double wall %s s cpu %.2f s peak %d MiB | baseline %s s (%s) | period/baseline %.2f | 256-bit wall %s s cpu %.2f s peak %d MiB | 256/double wall %.2f cpu %.2f | topology wall %s s peak %d MiB\n' \
-    "$i" "$(cut -d' ' -f1 /proc/loadavg)" "$dw" "$(echo "$du + $ds" | bc)" $((dm / 1024)) "$bt" "$bl" "$(echo "$dw / $bt" | bc -l)" \
+  printf 'run %d load %s | period double wall %s s cpu %.2f s peak %d MiB | baseline %s s cpu %s s (%s) | period/baseline wall %.2f cpu %.2f | 256-bit wall %s s cpu %.2f s peak %d MiB | 256/double wall %.2f cpu %.2f | topology wall %s s peak %d MiB\n' \
+    "$i" "$(cut -d' ' -f1 /proc/loadavg)" "$dw" "$(echo "$du + $ds" | bc)" $((dm / 1024)) "$bt" "$bc_" "$bl" "$(echo "$dw / $bt" | bc -l)" "$(echo "($du + $ds) / $bc_" | bc -l)" \
     "$hw" "$(echo "$hu + $hs" | bc)" $((hm / 1024)) "$(echo "$hw / $dw" | bc -l)" "$(echo "($hu + $hs) / ($du + $ds)" | bc -l)" "$tw" $((tm / 1024))
 done
