@@ -76,4 +76,5 @@ if(PM_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 
+add_subdirectory(python) # the Python package (PM_BUILD_PYTHON, on when pybind11 is found)
 include(cmake/Install.cmake)
