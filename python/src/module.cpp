@@ -17,7 +17,6 @@
 #include <string>
 #include <vector>
 
-#include "core/json.hpp"
 #include "generate/reference_surfaces.hpp"
 #include "mesh/load.hpp"
 #include "periodmatrix/periodmatrix.hpp"
@@ -241,7 +240,7 @@ py::dict compare_text(const std::vector<std::vector<std::string>>& re_a, const s
   {
     py::gil_scoped_release release;
     r = pm::compare_period_matrix_text<double>(a, b, tol);
-    json = pm::write_json(pm::compare_result_to_json(r), 2);
+    json = pm::to_json(r);
   }
   py::dict out;
   out["genus"] = r.genus;
@@ -440,7 +439,8 @@ PYBIND11_MODULE(_core, m) {
       if (p) std::rethrow_exception(p);
     } catch (const pm::Error& e) {
       py::object cls = py::module_::import("periodmatrix._errors").attr("Error");
-      py::object err = cls(e.what(), pm::error_code_name(e.code()), e.exit_status(), e.element());
+      const std::string& element = e.element();  // ErrorElement is a std::string
+      py::object err = cls(std::string(e.what()), std::string(pm::error_code_name(e.code())), e.exit_status(), element);
       PyErr_SetObject(cls.ptr(), err.ptr());
     }
   });

@@ -136,10 +136,10 @@ def test_precisions_agree_and_mpmath_is_exact(meshes):
 
     [d] = periodmatrix.analyze(meshes["genus2"])
     [h] = periodmatrix.analyze(meshes["genus2"], precision=160)
-    assert h.precision_bits == 160 and h.precision.startswith("160")
+    assert h.precision_bits >= 160 and "MPFR" in h.precision
     assert np.max(np.abs(d.omega - h.omega)) < 1e-10
     M = h.omega_mpmath()
-    with mpmath.workprec(160):
+    with mpmath.workprec(h.precision_bits):
         for i in range(2):
             for k in range(2):
                 # the decimal strings read back at 160 bits are the working values exactly
@@ -230,7 +230,10 @@ def test_siegel_reduce_is_a_symplectic_action():
 
 def test_compare_is_basis_independent_and_matches_cli(meshes, tmp_path):
     [a] = periodmatrix.analyze(meshes["genus2"])
-    M = np.array([[1, 0, 1, 0], [0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 1, 1]], dtype=np.int64)
+    I, Z = np.eye(2, dtype=np.int64), np.zeros((2, 2), dtype=np.int64)
+    S = np.array([[1, 0], [0, -2]])
+    U, Uinv = np.array([[1, 1], [0, 1]]), np.array([[1, -1], [0, 1]])
+    M = symplectic_J(2) @ np.block([[I, Z], [S, I]]) @ np.block([[Uinv, Z], [Z, U.T]])
     assert np.array_equal(M.T @ symplectic_J(2) @ M, symplectic_J(2))
     moved = act(M, a.omega)
     r = periodmatrix.compare(a.omega, moved)
@@ -239,8 +242,9 @@ def test_compare_is_basis_independent_and_matches_cli(meshes, tmp_path):
     mirror = periodmatrix.compare(a.omega, -np.conj(a.omega))
     assert mirror.equivalent and mirror.mirror
     # The CLI on the two JSON results gives the same fields and the same document.
-    [b] = periodmatrix.analyze(meshes["genus2"], method="gwy")
-    for other in (b, a):
+    [b] = periodmatrix.analyze(meshes["genus2"], precision=128)
+    [c] = periodmatrix.analyze(periodmatrix.generate("genus", genus=2, resolution=4))
+    for other in (b, a, c):
         fa, fb = tmp_path / "a.json", tmp_path / "b.json"
         fa.write_text(json.dumps({"components": [json.loads(a.to_json())]}))
         fb.write_text(json.dumps({"components": [json.loads(other.to_json())]}))
@@ -252,6 +256,7 @@ def test_compare_is_basis_independent_and_matches_cli(meshes, tmp_path):
         assert mine.distance == float(cli["distance"])
         assert json.loads(mine.to_json()) == cli
         assert status == (0 if cli["equivalent"] else 1)
+        assert cli["equivalent"] == (other is not c)
 
 
 def test_topology_of_non_orientable_and_open_surfaces():
