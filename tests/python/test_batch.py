@@ -151,3 +151,16 @@ def test_restart_from_partial_output_with_torn_line(collection, client, tmp_path
     assert json.loads(torn)["period_matrix"] == by[paths[4]]["period_matrix"]
     third = periodmatrix.batch(listing, out, client=client, progress=False)
     assert third.run == 0 and open(out, "rb").read() == data
+
+
+def test_cli_batch_on_an_existing_scheduler(collection, client, tmp_path):
+    paths, listing = collection
+    out = tmp_path / "sched.jsonl"
+    p = subprocess.run([sys.executable, "-m", "periodmatrix", "batch", str(listing), "--out", str(out),
+                        "--scheduler", client.scheduler.address, "--quiet"], capture_output=True, text=True,
+                       timeout=240)
+    assert p.returncode == 0, p.stderr
+    assert p.stderr == ""  # --quiet
+    by = check_complete(out, paths)
+    [a] = periodmatrix.analyze(paths[2])
+    assert by[paths[2]]["period_matrix"] == a.omega_decimal
