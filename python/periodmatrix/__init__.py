@@ -5,7 +5,7 @@
     >>> a.genus, a.omega            # doctest: +SKIP
     (1, array([[0.5+1.j]]))
 
-Every function takes a mesh: a path (str or os.PathLike; OFF, OBJ, PLY, PMI and, with meshio,
+Every function takes a mesh: a path (str or os.PathLike; OFF, OBJ, PLY, STL, PMI and, with meshio,
 any format meshio reads), a tuple (V, F) of numpy arrays (V float (n, 3), F integer (m, 3),
 0-based), a meshio.Mesh with "triangle" cells, any object with .vertices and .faces (trimesh),
 or an IntrinsicMesh. Results follow the CLI's JSON schema (README.md, "Reading the output") and

@@ -305,3 +305,21 @@ def test_error_is_picklable_value_error():
     assert isinstance(err, ValueError)
     assert (err.code, err.exit_status, err.element, str(err)) == (
         e.value.code, e.value.exit_status, e.value.element, str(e.value))
+
+
+def test_stl_file_is_read_by_the_library(meshes, tmp_path):
+    stl = tmp_path / "torus.stl"  # an ASCII triangle soup: every vertex repeated per face
+    V, F = periodmatrix.generate("torus", n=16, m=8)
+    with open(stl, "w") as f:
+        f.write("solid torus\n")
+        for t in F:
+            f.write("facet normal 0 0 0\nouter loop\n")
+            f.writelines(f"vertex {V[v][0]!r} {V[v][1]!r} {V[v][2]!r}\n" for v in t)
+            f.write("endloop\nendfacet\n")
+        f.write("endsolid torus\n")
+    [a] = periodmatrix.analyze(stl)
+    [b] = periodmatrix.analyze(meshes["torus"])
+    assert (a.vertices, a.faces, a.genus) == (b.vertices, b.faces, 1)  # welded exactly
+    assert abs(reduced_tau(a) - reduced_tau(b)) < 1e-12
+    doc = cli_json("period", stl, "--json", "--quiet")
+    assert a.omega_decimal == doc["components"][0]["period_matrix"]
