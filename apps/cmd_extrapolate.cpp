@@ -9,13 +9,10 @@
 
 #include "cmd_args.hpp"
 #include "cmd_reference.hpp"
-#include "core/error.hpp"
-#include "core/json.hpp"
+#include <periodmatrix/periodmatrix.hpp>
+
 #include "extrapolate/extrapolate.hpp"
 #include "generate/subdivide.hpp"
-#include "mesh/load.hpp"
-#include "pipeline/analysis.hpp"
-#include "reduce/compare.hpp"
 
 namespace pm::cli {
 namespace {
@@ -23,36 +20,14 @@ namespace {
 /// The period matrix (energy method) of a closed or doubled surface at `precision`, as text.
 PeriodMatrixText level_period_matrix(const Surface& surface, const std::string& precision) {
   AnalysisOptions options;
-  options.precision = PrecisionSpec::parse(precision);
+  options.precision = parse_precision(precision);
   options.error_estimate = false;
-  JsonValue component = period_json(surface, 0, options);
-  return read_period_matrix_json(component);
-}
-
-JsonValue matrix_json(const ComplexMatrix<Mpfr>& m, int digits) {
-  auto part = [&](const RealMatrix<Mpfr>& x) {
-    JsonValue rows = JsonValue::make_array();
-    for (int i = 0; i < x.rows(); ++i) {
-      JsonValue row = JsonValue::make_array();
-      for (int j = 0; j < x.cols(); ++j) row.push_back(JsonValue::make_string(to_decimal(x(i, j), digits)));
-      rows.push_back(row);
-    }
-    return rows;
-  };
-  JsonValue o = JsonValue::make_object();
-  o.set("re", part(m.re));
-  o.set("im", part(m.im));
-  return o;
-}
-
-JsonValue int_matrix_json(const IntMatrix& m) {
-  JsonValue rows = JsonValue::make_array();
-  for (int i = 0; i < m.rows(); ++i) {
-    JsonValue row = JsonValue::make_array();
-    for (int j = 0; j < m.cols(); ++j) row.push_back(JsonValue::make_number((long long)m(i, j)));
-    rows.push_back(row);
-  }
-  return rows;
+  const DecimalMatrix& d = analyze(surface, options).omega_decimal();
+  PeriodMatrixText t;
+  t.re = d.re;
+  t.im = d.im;
+  if (t.genus() == 0) throw Error(ErrorCode::bad_token, "a period matrix must have 1..64 rows", "$.period_matrix.re");
+  return t;
 }
 
 std::string order_text(double p) {
@@ -107,50 +82,16 @@ int cmd_extrapolate(int argc, char** argv) {
     faces.push_back(s.complex.num_faces());
   }
   // The extrapolation itself at twice the working bits (at least 128).
-  const int bits = std::max(128, 2 * PrecisionSpec::parse(precision).bits);
-  set_mpfr_precision_bits(bits);
+  const int bits = std::max(128, 2 * parse_precision(precision).bits);
+  MpfrPrecisionGuard guard(bits);
   std::vector<ExtrapolationLevel<Mpfr>> levels;
   for (size_t i = 0; i < inputs.size(); ++i)
     levels.push_back({inputs[i].first, faces[i], period_matrix_from_text<Mpfr>(texts[i]), IntMatrix()});
   ExtrapolationResult<Mpfr> r = extrapolate<Mpfr>(levels, options);
-  const int digits = std::max(17, (int)std::ceil(PrecisionSpec::parse(precision).bits * 0.30103) + 2);
+  const int digits = std::max(17, (int)std::ceil(parse_precision(precision).bits * 0.30103) + 2);
 
   if (a.has("--json")) {
-    JsonValue doc = JsonValue::make_object();
-    doc.set("schema", JsonValue::make_string("periodmatrix/1"));
-    doc.set("kind", JsonValue::make_string("extrapolation"));
-    doc.set("precision", JsonValue::make_string(precision));
-    doc.set("period_matrix", matrix_json(r.omega, digits));
-    doc.set("error_estimate", JsonValue::make_string(to_decimal(r.error_estimate, 6)));
-    JsonValue orders = JsonValue::make_array();
-    for (double p : r.orders) orders.push_back(JsonValue::make_number(order_text(p)));
-    doc.set("orders", orders);
-    doc.set("orders_estimated", JsonValue::make_bool(r.orders_estimated));
-    JsonValue observed = JsonValue::make_array();
-    for (const auto& col : r.observed_orders) {
-      JsonValue c = JsonValue::make_array();
-      for (double p : col) c.push_back(std::isfinite(p) ? JsonValue::make_number(order_text(p)) : JsonValue());
-      observed.push_back(c);
-    }
-    doc.set("observed_orders", observed);
-    doc.set("reliable", JsonValue::make_bool(r.reliable));
-    JsonValue warnings = JsonValue::make_array();
-    for (const auto& w : r.warnings) warnings.push_back(JsonValue::make_string(w));
-    doc.set("warnings", warnings);
-    doc.set("weight_sum", JsonValue::make_string(to_decimal(r.weight_sum, 6)));
-    JsonValue lv = JsonValue::make_array();
-    for (const auto& L : r.levels) {
-      JsonValue o = JsonValue::make_object();
-      o.set("input", JsonValue::make_string(L.input));
-      o.set("faces", JsonValue::make_number(L.faces));
-      o.set("period_matrix", matrix_json(L.omega, digits));
-      o.set("transform", int_matrix_json(L.transform));
-      o.set("transform_from", JsonValue::make_string(L.transform_from_compare ? "compare" : "identity"));
-      o.set("distance_to_finer", JsonValue::make_string(to_decimal(L.distance_to_finer, 6)));
-      lv.push_back(o);
-    }
-    doc.set("levels", lv);
-    std::cout << write_json(doc) << "\n";
+    std::cout << to_json(r, precision, digits) << "\n";
     return 0;
   }
   std::cout << "levels (in the finest level's symplectic basis):\n";

@@ -17,12 +17,10 @@
 
 #include "cmd_args.hpp"
 #include "cmd_reference.hpp"
-#include "core/error.hpp"
-#include "core/json.hpp"
+#include <periodmatrix/periodmatrix.hpp>
+
 #include "extrapolate/extrapolate.hpp"
-#include "mesh/load.hpp"
-#include "pipeline/analysis.hpp"
-#include "reduce/compare.hpp"
+#include "json_value.hpp"
 
 namespace pm::cli {
 namespace {
@@ -161,9 +159,13 @@ Surface regenerate(const Command& c, const std::string& tmp) {
 
 PeriodMatrixText omega_text(const Surface& s, const std::string& precision) {
   AnalysisOptions o;
-  o.precision = PrecisionSpec::parse(precision);
+  o.precision = parse_precision(precision);
   o.error_estimate = false;
-  return read_period_matrix_json(period_json(s, 0, o));
+  const DecimalMatrix& d = analyze(s, o).omega_decimal();
+  PeriodMatrixText t;
+  t.re = d.re;
+  t.im = d.im;
+  return t;
 }
 
 JsonValue text_json(const PeriodMatrixText& t) {

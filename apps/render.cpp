@@ -1,9 +1,10 @@
-#include "render.hpp"
-
+// periodmatrix CLI: the human-readable report, rendered from the typed results.
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <vector>
+
+#include "cli.hpp"
 
 namespace pm::cli {
 
@@ -18,53 +19,41 @@ std::string shorten(const std::string& decimal, int digits) {
   return s;
 }
 
-std::string text_of(const JsonValue& v) {
-  if (v.is_string()) return v.as_string();
-  if (v.is_number()) return v.number_text();
-  if (v.is_bool()) return v.as_bool() ? "true" : "false";
-  if (v.is_null()) return "null";
-  return "?";
-}
-
-std::string homology_line(const JsonValue& c) {
-  const auto& betti = c.at("betti").as_array();
-  const auto& torsion = c.at("torsion").as_array();
+std::string homology_line(const Topology& t) {
   std::ostringstream os;
   for (int k = 0; k < 3; ++k) {
     os << (k ? ", " : "") << "H" << k << " = ";
     std::vector<std::string> parts;
-    int b = std::stoi(betti[k].number_text());
+    int b = t.betti[k];
     if (b == 1) parts.push_back("Z");
     else if (b > 1) parts.push_back("Z^" + std::to_string(b));
-    for (const auto& t : torsion[k].as_array()) parts.push_back("Z/" + t.number_text());
+    for (const auto& d : t.torsion[k]) parts.push_back("Z/" + d);
     if (parts.empty()) parts.push_back("0");
     for (size_t i = 0; i < parts.size(); ++i) os << (i ? " + " : "") << parts[i];
   }
   return os.str();
 }
 
-void header(std::ostringstream& os, const JsonValue& c) {
-  os << "component " << text_of(c.at("index")) << ": V = " << text_of(c.at("vertices"))
-     << ", E = " << text_of(c.at("edges")) << ", F = " << text_of(c.at("faces"))
-     << ", chi = " << text_of(c.at("euler_characteristic"));
-  if (c.at("orientable").as_bool())
-    os << ", orientable, genus " << text_of(c.at("genus"));
+void header(std::ostringstream& os, const Topology& t) {
+  os << "component " << t.component << ": V = " << t.vertices << ", E = " << t.edges << ", F = " << t.faces
+     << ", chi = " << t.euler_characteristic;
+  if (t.orientable)
+    os << ", orientable, genus " << t.genus;
   else
-    os << ", NON-orientable, non-orientable genus " << text_of(c.at("nonorientable_genus"));
-  os << ", " << text_of(c.at("boundary_loops")) << " boundary loop(s)\n";
-  os << "  homology: " << homology_line(c) << "\n";
-  if (const JsonValue* n = c.find("notes"))
-    for (const auto& s : n->as_array()) os << "  note: " << s.as_string() << "\n";
+    os << ", NON-orientable, non-orientable genus " << t.nonorientable_genus;
+  os << ", " << t.boundary_loops << " boundary loop(s)\n";
+  os << "  homology: " << homology_line(t) << "\n";
+  for (const auto& s : t.notes) os << "  note: " << s << "\n";
 }
 
-void matrix_block(std::ostringstream& os, const std::string& label, const JsonValue& m, int digits) {
-  const auto& rows = m.as_array();
+void matrix_block(std::ostringstream& os, const std::string& label, const std::vector<std::vector<std::string>>& rows,
+                  int digits) {
   std::vector<std::vector<std::string>> cells;
   size_t width = 0;
   for (const auto& r : rows) {
     cells.emplace_back();
-    for (const auto& x : r.as_array()) {
-      cells.back().push_back(shorten(x.as_string(), digits));
+    for (const auto& x : r) {
+      cells.back().push_back(shorten(x, digits));
       width = std::max(width, cells.back().back().size());
     }
   }
@@ -75,22 +64,112 @@ void matrix_block(std::ostringstream& os, const std::string& label, const JsonVa
   }
 }
 
+std::string seconds(double s) { return to_decimal(s, 3); }
+
+/// A diagnostics field's text by the JSON key it has.
+const std::string& diagnostic_text(const MethodDiagnostics& d, const std::string& key) {
+  const auto& x = d.text;
+  if (key == "symmetry_defect") return x.symmetry_defect;
+  if (key == "lambda_min_im") return x.lambda_min_im;
+  if (key == "energy_identity_defect") return x.energy_identity_defect;
+  if (key == "covariance_defect") return x.covariance_defect;
+  if (key == "bounds_lower_margin") return x.bounds_lower_margin;
+  return x.bounds_upper_margin;
+}
+
+void render_component(std::ostringstream& os, const Analysis& c, const std::string& method) {
+  header(os, c);
+  if (c.double_genus >= 0) os << "  doubled surface: genus " << c.double_genus << "\n";
+  if (c.methods.empty() || c.methods.front().omega.rows() == 0) {
+    os << "  period matrix: empty (genus 0)\n";
+    return;
+  }
+  os << "  precision: " << c.precision_name;
+  if (!c.exact)
+    os << ", solver: " << c.solver.method << " (relative residual " << to_decimal(c.solver.relative_residual, 3) << ")";
+  os << "\n";
+  // The two extractions are always reported side by side; --method picks the one shown first.
+  std::vector<Method> names;
+  if (method == "all") names = {Method::energy, Method::gwy, Method::gwy_reading2};
+  else if (method == "gwy") names = {Method::gwy, Method::energy};
+  else names = {Method::energy, Method::gwy};
+  for (Method m : names) {
+    const MethodPeriods& r = c.method_result(m);
+    os << "\n  Omega (" << method_name(m) << (m == Method::energy ? ", default" : "") << "):\n";
+    matrix_block(os, "    Re = ", r.decimal.re, 8);
+    matrix_block(os, "    Im = ", r.decimal.im, 8);
+    if (r.diagnostics.present) {
+      os << "    eigenvalues of Im:";
+      for (const auto& e : r.diagnostics.text.im_eigenvalues) os << " " << shorten(e, 8);
+      os << "\n";
+    }
+  }
+  if (c.exact) {
+    os << "  exact mode: H, W and S are exact rationals (see --json); W = J: " << (c.exact->W_equals_J ? "true" : "false")
+       << "\n";
+    if (c.exact->has_tau) os << "  tau (closed form): " << c.exact->tau_text << "\n";
+    return;
+  }
+  os << "\n  diagnostics                  ";
+  for (Method m : names) {
+    std::string n = method_name(m);
+    os << n << std::string(16 - std::min<size_t>(15, n.size()), ' ');
+  }
+  os << "\n";
+  for (const char* key : {"symmetry_defect", "lambda_min_im", "energy_identity_defect", "covariance_defect",
+                          "bounds_lower_margin", "bounds_upper_margin"}) {
+    std::string k = key;
+    os << "    " << k << std::string(26 - k.size(), ' ');
+    for (Method m : names) {
+      const std::string& v = diagnostic_text(c.method_result(m).diagnostics, k);
+      os << v << std::string(16 - std::min<size_t>(15, v.size()), ' ');
+    }
+    os << "\n";
+  }
+  const MethodDiagnostics& d0 = c.method_result(Method::energy).diagnostics;
+  os << "    |S^2 + I| = " << d0.text.s_squared_plus_identity << ", |W - J| = " << d0.text.wedge_minus_j
+     << ", harmonic residual = " << d0.text.max_harmonic_residual << ", negative weights = " << d0.negative_weights
+     << ", cond(L) ~ " << d0.text.laplacian_condition_estimate << "\n";
+  if (const auto& ee = c.error_estimate)
+    os << "  correct digits of the discrete Omega (energy): " << ee->correct_digits << " (estimated error "
+       << ee->omega_error_text << "; " << ee->how << ")\n";
+  if (const auto& v = c.verification)
+    os << "  --verify at " << v->bits << " bits: min agreeing digits " << agreeing_digits_text(v->min_agreeing_digits)
+       << "\n";
+  if (const auto& cert = c.certificate) {
+    os << "  --certify (rigorous, polyhedral surface): diag Im Omega in";
+    for (const auto& [lower, upper] : cert->im_diagonal) os << " [" << lower << ", " << upper << "]";
+    os << "\n";
+  }
+  os << "  enclosure of Im Omega of the polyhedral surface (Loewner order): width " << c.bounds.width_text << "\n";
+  matrix_block(os, "    lower = ", c.bounds.im_lower_text, 8);
+  matrix_block(os, "    upper = ", c.bounds.im_upper_text, 8);
+  if (c.double_genus >= 0)
+    os << "  real structure of the double: max |Re Omega - K/2| = " << to_decimal(c.max_abs_re_minus_half_K, 3)
+       << " (K in --json)\n";
+  os << "  time: topology " << seconds(c.timings.topology_s) << " s, harmonic forms " << seconds(c.timings.harmonic_s)
+     << " s, periods " << seconds(c.timings.periods_s) << " s\n";
+}
+
 }  // namespace
 
-std::string render_topology(const JsonValue& doc) {
+std::string render_topology(const std::vector<Topology>& components) {
   std::ostringstream os;
-  for (const auto& c : doc.at("components").as_array()) {
+  for (const Topology& c : components) {
     header(os, c);
-    const auto& cycles = c.at("cycles").as_array();
-    if (!cycles.empty()) {
-      int g = static_cast<int>(cycles.size()) / 2;
+    if (!c.cycles.empty()) {
+      int g = static_cast<int>(c.cycles.size()) / 2;
       os << "  canonical symplectic basis (a_i . b_j = delta_ij), vertex walks:\n";
-      for (size_t i = 0; i < cycles.size(); ++i) {
-        os << "    " << (static_cast<int>(i) < g ? "a" : "b") << (i % g + 1) << " (" << cycles[i].as_array().size() - 1 << " edges):";
+      for (size_t i = 0; i < c.cycles.size(); ++i) {
+        os << "    " << (static_cast<int>(i) < g ? "a" : "b") << (i % g + 1) << " (" << c.cycles[i].size() - 1
+           << " edges):";
         size_t k = 0;
-        for (const auto& v : cycles[i].as_array()) {
-          if (k++ == 12) { os << " ..."; break; }
-          os << " " << text_of(v);
+        for (auto v : c.cycles[i]) {
+          if (k++ == 12) {
+            os << " ...";
+            break;
+          }
+          os << " " << v;
         }
         os << "\n";
       }
@@ -99,83 +178,9 @@ std::string render_topology(const JsonValue& doc) {
   return os.str();
 }
 
-std::string render_period(const JsonValue& doc, const std::string& method) {
+std::string render_period(const std::vector<Analysis>& components, const std::string& method) {
   std::ostringstream os;
-  for (const auto& c : doc.at("components").as_array()) {
-    header(os, c);
-    if (const JsonValue* dg = c.find("double_genus")) os << "  doubled surface: genus " << text_of(*dg) << "\n";
-    const auto& methods = c.at("methods");
-    if (c.at("period_matrix").at("re").as_array().empty()) {
-      os << "  period matrix: empty (genus 0)\n";
-      continue;
-    }
-    os << "  precision: " << c.at("precision").as_string();
-    if (const JsonValue* solver = c.find("solver"))
-      os << ", solver: " << solver->at("method").as_string() << " (relative residual "
-         << solver->at("relative_residual").as_string() << ")";
-    os << "\n";
-    // The two extractions are always reported side by side; --method picks the one shown first.
-    std::vector<std::string> names;
-    if (method == "all") names = {"energy", "gwy", "gwy_reading2"};
-    else if (method == "gwy") names = {"gwy", "energy"};
-    else names = {"energy", "gwy"};
-    for (const auto& name : names) {
-      const JsonValue& m = methods.at(name);
-      os << "\n  Omega (" << name << (name == "energy" ? ", default" : "") << "):\n";
-      matrix_block(os, "    Re = ", m.at("period_matrix").at("re"), 8);
-      matrix_block(os, "    Im = ", m.at("period_matrix").at("im"), 8);
-      if (const JsonValue* diag = m.find("diagnostics")) {
-        os << "    eigenvalues of Im:";
-        for (const auto& e : diag->at("im_eigenvalues").as_array()) os << " " << shorten(e.as_string(), 8);
-        os << "\n";
-      }
-    }
-    if (const JsonValue* exact = c.find("exact")) {
-      os << "  exact mode: H, W and S are exact rationals (see --json); W = J: "
-         << text_of(exact->at("W_equals_J")) << "\n";
-      if (const JsonValue* tau = exact->find("tau")) os << "  tau (closed form): " << tau->at("text").as_string() << "\n";
-      continue;
-    }
-    os << "\n  diagnostics                  ";
-    for (const auto& n : names) os << n << std::string(16 - std::min<size_t>(15, n.size()), ' ');
-    os << "\n";
-    for (const char* key : {"symmetry_defect", "lambda_min_im", "energy_identity_defect", "covariance_defect",
-                            "bounds_lower_margin", "bounds_upper_margin"}) {
-      std::string k = key;
-      os << "    " << k << std::string(26 - k.size(), ' ');
-      for (const auto& n : names) {
-        std::string v = text_of(methods.at(n).at("diagnostics").at(key));
-        os << v << std::string(16 - std::min<size_t>(15, v.size()), ' ');
-      }
-      os << "\n";
-    }
-    const JsonValue& d0 = methods.at("energy").at("diagnostics");
-    os << "    |S^2 + I| = " << text_of(d0.at("s_squared_plus_identity")) << ", |W - J| = "
-       << text_of(d0.at("wedge_minus_j")) << ", harmonic residual = " << text_of(d0.at("max_harmonic_residual"))
-       << ", negative weights = " << text_of(d0.at("negative_weights")) << ", cond(L) ~ "
-       << text_of(d0.at("laplacian_condition_estimate")) << "\n";
-    if (const JsonValue* ee = c.find("error_estimate"))
-      os << "  correct digits of the discrete Omega (energy): " << text_of(ee->at("correct_digits"))
-         << " (estimated error " << text_of(ee->at("omega_error")) << "; " << text_of(ee->at("how")) << ")\n";
-    if (const JsonValue* v = c.find("verify"))
-      os << "  --verify at " << text_of(v->at("bits")) << " bits: min agreeing digits "
-         << text_of(v->at("min_agreeing_digits")) << "\n";
-    if (const JsonValue* cert = c.find("certify")) {
-      os << "  --certify (rigorous, polyhedral surface): diag Im Omega in";
-      for (const auto& iv : cert->at("im_diagonal").as_array())
-        os << " [" << iv.at("lower").as_string() << ", " << iv.at("upper").as_string() << "]";
-      os << "\n";
-    }
-    const JsonValue& b = c.at("bounds");
-    os << "  enclosure of Im Omega of the polyhedral surface (Loewner order): width " << text_of(b.at("width")) << "\n";
-    matrix_block(os, "    lower = ", b.at("im_lower"), 8);
-    matrix_block(os, "    upper = ", b.at("im_upper"), 8);
-    if (const JsonValue* r = c.find("max_abs_re_minus_half_K"))
-      os << "  real structure of the double: max |Re Omega - K/2| = " << text_of(*r) << " (K in --json)\n";
-    const JsonValue& t = c.at("timings");
-    os << "  time: topology " << text_of(t.at("topology_s")) << " s, harmonic forms " << text_of(t.at("harmonic_s"))
-       << " s, periods " << text_of(t.at("periods_s")) << " s\n";
-  }
+  for (const Analysis& c : components) render_component(os, c, method);
   return os.str();
 }
 

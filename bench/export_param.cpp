@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/json.hpp"
+#include <nlohmann/json.hpp>
 #include "doubling/punch.hpp"
 #include "mesh/load.hpp"
 #include "pipeline/parameterize.hpp"
@@ -38,12 +38,14 @@ using namespace pm;
 
 namespace {
 
-JsonValue num_text(double x) { return JsonValue::make_number(to_decimal(x)); }
+using Json = nlohmann::ordered_json;
 
-JsonValue matrix_json(const PmMatrix<double>& m) {
-  JsonValue rows = JsonValue::make_array();
+Json num_text(double x) { return Json(x); }
+
+Json matrix_json(const PmMatrix<double>& m) {
+  Json rows = Json::array();
   for (int i = 0; i < m.rows(); ++i) {
-    JsonValue row = JsonValue::make_array();
+    Json row = Json::array();
     for (int k = 0; k < m.cols(); ++k) row.push_back(num_text(m(i, k)));
     rows.push_back(std::move(row));
   }
@@ -103,7 +105,7 @@ int run(int argc, char** argv) {
     std::ofstream mtl = open_out(dir + "/checker.mtl");
     mtl << "newmtl checker\nKa 1 1 1\nKd 1 1 1\nmap_Kd checker.png\n";
   }
-  JsonValue forms = JsonValue::make_array();
+  Json forms = Json::array();
   for (int j = 0; j < g; ++j) {
     const auto& uv = p.uv[j];
     FaceDistortion<double> d = face_distortion<double>(p.complex, p.sq_lengths, uv);
@@ -126,14 +128,14 @@ int run(int argc, char** argv) {
     std::sort(mu.begin(), mu.end());
     int negative = 0;
     for (int f = 0; f < p.complex.num_faces(); ++f) negative += d.signed_area[f] <= 0;
-    JsonValue fj = JsonValue::make_object();
-    fj.set("form", JsonValue::make_number(j));
-    fj.set("checks_per_unit", num_text(checks));
-    fj.set("median_beltrami", num_text(mu[mu.size() / 2]));
-    fj.set("p95_beltrami", num_text(mu[mu.size() * 95 / 100]));
-    fj.set("nonpositive_faces", JsonValue::make_number(negative));
-    fj.set("uv_area", num_text(area));
-    fj.set("closedness_defect", num_text(uv.max_closedness_defect));
+    Json fj = Json::object();
+    fj["form"] = Json(j);
+    fj["checks_per_unit"] = num_text(checks);
+    fj["median_beltrami"] = num_text(mu[mu.size() / 2]);
+    fj["p95_beltrami"] = num_text(mu[mu.size() * 95 / 100]);
+    fj["nonpositive_faces"] = Json(negative);
+    fj["uv_area"] = num_text(area);
+    fj["closedness_defect"] = num_text(uv.max_closedness_defect);
     forms.push_back(std::move(fj));
   }
   {
@@ -161,21 +163,21 @@ int run(int argc, char** argv) {
       base += c.size();
     }
   }
-  JsonValue sum = JsonValue::make_object();
-  sum.set("mesh", JsonValue::make_string(mesh));
-  sum.set("genus", JsonValue::make_number(g));
-  sum.set("doubled", JsonValue::make_bool(p.doubled));
-  sum.set("method", JsonValue::make_string(method));
-  JsonValue om = JsonValue::make_object();
-  om.set("re", matrix_json(p.holomorphic.omega.re));
-  om.set("im", matrix_json(p.holomorphic.omega.im));
-  sum.set("omega", std::move(om));
-  sum.set("forms", std::move(forms));
-  JsonValue notes = JsonValue::make_array();
-  for (const auto& n : s.notes) notes.push_back(JsonValue::make_string(n));
-  sum.set("notes", std::move(notes));
+  Json sum = Json::object();
+  sum["mesh"] = Json(mesh);
+  sum["genus"] = Json(g);
+  sum["doubled"] = Json(p.doubled);
+  sum["method"] = Json(method);
+  Json om = Json::object();
+  om["re"] = matrix_json(p.holomorphic.omega.re);
+  om["im"] = matrix_json(p.holomorphic.omega.im);
+  sum["omega"] = std::move(om);
+  sum["forms"] = std::move(forms);
+  Json notes = Json::array();
+  for (const auto& n : s.notes) notes.push_back(Json(n));
+  sum["notes"] = std::move(notes);
   std::ofstream js = open_out(dir + "/summary.json");
-  js << write_json(sum, 2) << "\n";
+  js << sum.dump(2) << "\n";
   std::cerr << "bench_export_param: genus " << g << (p.doubled ? " (double)" : "") << ", wrote " << dir << "\n";
   return 0;
 }

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/json.hpp"
+#include "json/json.hpp"
 #include "doubling/adapted_basis.hpp"
 #include "doubling/doubling.hpp"
 #include "forms/geometry.hpp"
@@ -43,8 +43,9 @@ PeriodMatrix<double> omega_closed(const Surface& s) {
 }
 
 ComplexMatrix<double> reference_matrix(const std::string& name) {
-  JsonValue doc = read_json_file(std::string(PM_SHARED_DIR) + "/reference/riemann_matrices.json");
-  return period_matrix_from_text<double>(read_period_matrix_json(doc.at("curves").at(name).at("riemann_matrix")));
+  for (const ReferenceCurve& c : read_reference_curves(std::string(PM_SHARED_DIR) + "/reference/riemann_matrices.json"))
+    if (c.name == name) return period_matrix_from_text<double>(c.riemann_matrix);
+  throw Error(ErrorCode::usage, "no such reference curve", name);
 }
 
 struct Row {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "core/json.hpp"
+#include "json/json.hpp"
 #include "generate/reference_surfaces.hpp"
 #include "period/period_matrix.hpp"
 #include "reduce/compare.hpp"
@@ -51,8 +51,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "unknown curve\n");
     return 2;
   }
-  JsonValue doc = read_json_file(argv[1]);
-  auto refm = period_matrix_from_text<double>(read_period_matrix_json(doc.at("curves").at(ref).at("riemann_matrix")));
+  ComplexMatrix<double> refm;
+  for (const ReferenceCurve& c : read_reference_curves(argv[1]))
+    if (c.name == ref) refm = period_matrix_from_text<double>(c.riemann_matrix);
+  if (refm.re.rows() == 0) throw Error(ErrorCode::usage, "no such reference curve", ref);
   double prev = 0;
   long prevF = 0;
   for (int K = kmin; K <= kmax; ++K) {

@@ -28,6 +28,14 @@ foreach(dir ${test_dirs})
   endif()
 endforeach()
 
+# The API's tests also check its JSON edge.
+if(TARGET test_api)
+  target_link_libraries(test_api PRIVATE pm_json)
+endif()
+if(TARGET test_reduce)
+  target_link_libraries(test_reduce PRIVATE pm_json)  # the reference curves are read through lib/json
+endif()
+
 # CLI-level tests (scripts that exercise the built binary end to end).
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(t ${cli_tests})

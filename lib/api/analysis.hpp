@@ -1,6 +1,6 @@
 // periodmatrix: the typed public API. A pipeline from a mesh file to Ω whose every result is a
-// value: no JSON below the edge (lib/json writes and reads it; the CLI and the Python bindings
-// are the only callers of lib/json). Include it through <periodmatrix/periodmatrix.hpp>.
+// value: no JSON below the edge (the JSON module writes and reads it; the CLI and the Python
+// bindings are its only callers). Include it through <periodmatrix/periodmatrix.hpp>.
 //
 // Conventions (proofs/conventions.md): cycles a_1..a_g, b_1..b_g with a_i·b_j = δ_ij,
 // intersection matrix J = [[0, I], [−I, 0]] (2g×2g); Ω_ij = ∫_{b_i} φ_j with ∫_{a_i} φ_j = δ_ij,
@@ -10,7 +10,6 @@
 #include <array>
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -113,6 +112,16 @@ struct MethodDiagnostics {
   double max_harmonic_residual = 0;
   int negative_weights = 0;
   double laplacian_condition_estimate = 0;
+  /// The decimal text of the fields above at the working precision, as the JSON prints them (6
+  /// significant digits; im_eigenvalues every digit; cond 4 digits). Exponents beyond the range
+  /// of double survive here.
+  struct Text {
+    std::string symmetry_defect, lambda_min_im, energy_identity_defect, covariance_defect;
+    std::string bounds_lower_margin, bounds_upper_margin, s_squared_plus_identity, wedge_minus_j;
+    std::string max_harmonic_residual, laplacian_condition_estimate;
+    std::vector<std::string> im_eigenvalues;
+  } text;
+  bool present = true;  ///< false in exact mode and for genus 0 (no diagnostics computed)
 };
 
 /// One method's Ω: rounded to double, at the working precision, and as decimal strings.
@@ -128,6 +137,8 @@ struct MethodPeriods {
 struct Bounds {
   Eigen::MatrixXd im_lower, im_upper;  ///< g×g
   double width = 0;                    ///< λmax(upper − lower)
+  std::vector<std::vector<std::string>> im_lower_text, im_upper_text;  ///< every digit
+  std::string width_text;                                              ///< 6 digits
 };
 
 /// The residual-based estimate of the error of the default method's Ω (proofs/error-bounds.md).
@@ -137,15 +148,42 @@ struct ErrorEstimateSummary {
   int correct_digits = 0;  ///< decimal digits of max|Ω| that are correct
   bool exhaustive_sensitivity = true;
   std::string how;
+  /// The decimal text at the working precision (3 digits; lambda2 4), as the JSON prints it.
+  std::string h_error_text, omega_error_text, residual_term_text, rounding_term_text;
+  std::string extraction_rounding_text, lambda2_estimate_text;
+};
+
+/// Exact mode (--precision exact): H, W, S as exact rationals "p/q".
+struct ExactPeriods {
+  std::vector<std::vector<std::string>> H, W, S;
+  bool W_equals_J = true;
+  int evaluation_bits = 0;  ///< MPFR bits of the decimals evaluated from the exact H
+  /// Genus 1: τ in closed form and its decimals.
+  bool has_tau = false;
+  std::string tau_text, tau_re, tau_im;
+  long long factor_nonzeros = 0, max_entry_bits = 0;
+};
+
+/// Named tables kept for --dump (AnalysisOptions::keep_forms): "intersection_matrix",
+/// "closed_cochains", "H", "W", "S", "harmonic_forms", each a matrix of decimal text.
+struct Dump {
+  std::vector<std::pair<std::string, std::vector<std::vector<std::string>>>> tables;
 };
 
 /// --verify: the same computation at twice the bits.
 struct Verification {
   int bits = 0;
-  std::map<std::string, double> agreeing_digits;  ///< "H", "W", "energy_re", "energy_im", ...
+  std::string solver;  ///< the solver of the verification run
+  /// ("H", d), ("W", d), ("energy_re", d), ("energy_im", d), ("gwy_re", d), ("gwy_im", d):
+  /// d = −log10(max|A − A₂| / max|A₂|), 1e9 when identical.
+  std::vector<std::pair<std::string, double>> agreeing_digits;
   double min_agreeing_digits = 0;
+  std::string statement;
   double seconds = 0;
 };
+
+/// Agreeing digits as reported: "all" for d ≥ 1e8 (identical), else d rounded down to a tenth.
+std::string agreeing_digits_text(double digits);
 
 /// --certify: rigorous enclosure of diag Im Ω of the polyhedral surface.
 struct Certificate {
@@ -161,6 +199,8 @@ using SolverSummary = SolveReport;
 /// Wall-clock seconds per stage. load_s is set by load_surfaces' caller (the CLI) or 0.
 struct Timings {
   double load_s = 0, topology_s = 0, geometry_s = 0, harmonic_s = 0, periods_s = 0, total_s = 0;
+  double error_estimate_s = 0, verify_s = 0, certify_s = 0;
+  double analyze_s = 0;  ///< wall clock of the whole analyze() call
 };
 
 /// The topology of one connected component (no numerics).
@@ -195,14 +235,18 @@ struct Analysis : Topology {
   double max_abs_re_minus_half_K = 0;
 
   std::vector<MethodPeriods> methods;  ///< energy, gwy, gwy_reading2 (in this order); empty if non-orientable
+  std::optional<ExactPeriods> exact;   ///< exact mode only (no bounds, solver, diagnostics then)
   Bounds bounds;
   std::optional<ErrorEstimateSummary> error_estimate;
   std::optional<Verification> verification;
   std::optional<Certificate> certificate;
   SolverSummary solver;
+  bool intrinsic_delaunay = false;  ///< as asked (AnalysisOptions::intrinsic_delaunay)
   int flips = 0, negative_weights_input = 0;
   double star_wedge_defect = 0;
+  std::string star_wedge_defect_text;  ///< 6 digits at the working precision
   Timings timings;
+  std::optional<Dump> dump;  ///< options.keep_forms
   int threads = 1;       ///< threads of the library's loops in this run
   int blas_threads = 1;  ///< threads of the BLAS under CHOLMOD in this run
 

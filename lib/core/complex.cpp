@@ -76,7 +76,7 @@ Complex build_complex_sorted(int num_vertices, const std::vector<std::array<int,
     for (int i = 0; i < 3; ++i) {
       int v = faces[f][i];
       if (v < 0 || v >= num_vertices)
-        throw Error(ErrorCode::index_out_of_range, "vertex index out of range", "face " + std::to_string(f));
+        throw Error(ErrorCode::index_out_of_range, "vertex index out of range", ErrorElement::face(f));
       c.he_vertex[3 * f + i] = v;
     }
   if (static_cast<int>(order.size()) != 3 * F) throw Error(ErrorCode::internal, "build_complex_sorted: order size");

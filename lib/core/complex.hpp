@@ -78,6 +78,7 @@ struct Surface {
   std::vector<std::int64_t> input_vertex;  ///< [V] the input file's 0-based vertex index
   std::vector<std::int64_t> input_face;    ///< [F] the input file's 0-based face index
   std::vector<std::string> notes;          ///< what validation repaired or dropped
+  int component = 0;                       ///< its index in load_surfaces' list (input order)
 
   bool embedded() const { return !positions.empty(); }
   /// Squared length of every edge in double: from positions when embedded, else the stored ones.

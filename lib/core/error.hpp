@@ -1,8 +1,10 @@
 // periodmatrix: the one exception type. Every failure carries a code (which is also the CLI's
 // exit status) and the offending element, in the input's own numbering.
 #pragma once
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace pm {
 
@@ -37,18 +39,46 @@ enum class ErrorCode : int {
 /// Short stable name of a code ("non_manifold_edge"), used in messages and JSON.
 const char* error_code_name(ErrorCode code);
 
-/// The library's only exception. `element` names the offending element, e.g. "edge (3, 17)",
-/// "face 12", "line 40", "vertex 7"; it may be empty when there is none.
+/// The offending element of an Error: a kind ("face", "vertex", "edge", "line", "component",
+/// "cycle"; empty for free text) with its indices, and its text ("face 12", "edge (3, 17)").
+/// The element IS its text (a std::string), so it prints and compares as before; renumbering
+/// into the input's numbering reads `kind` and `indices`, never the text.
+struct ErrorElement : std::string {
+  std::string kind;
+  std::vector<std::int64_t> indices;
+
+  ErrorElement() = default;
+  ErrorElement(std::string text) : std::string(std::move(text)) {}  // NOLINT: free text
+  ErrorElement(const char* text) : std::string(text) {}             // NOLINT: free text
+  ErrorElement(std::string kind, std::vector<std::int64_t> indices, std::string text);
+
+  const std::string& text() const noexcept { return *this; }
+  /// The same kind with other indices (the text rebuilt), e.g. a face renumbered.
+  ErrorElement with_indices(std::vector<std::int64_t> indices) const;
+
+  static ErrorElement face(std::int64_t f);
+  static ErrorElement vertex(std::int64_t v);
+  static ErrorElement edge(std::int64_t u, std::int64_t v);  ///< "edge (u, v)"
+  static ErrorElement line(std::int64_t n);
+  static ErrorElement component(std::int64_t c);
+  static ErrorElement cycle(std::int64_t i);
+};
+
+/// The library's only exception. `element()` names the offending element (ErrorElement); it may
+/// be empty when there is none. The message is "<code name>: <message> [<element text>]".
 class Error : public std::runtime_error {
  public:
-  Error(ErrorCode code, std::string message, std::string element = {});
+  Error(ErrorCode code, std::string message, ErrorElement element = {});
   ErrorCode code() const noexcept { return code_; }
-  const std::string& element() const noexcept { return element_; }
+  const ErrorElement& element() const noexcept { return element_; }
+  /// The message without the code prefix and the element suffix.
+  const std::string& message() const noexcept { return message_; }
   int exit_status() const noexcept { return static_cast<int>(code_); }
 
  private:
   ErrorCode code_;
-  std::string element_;
+  std::string message_;
+  ErrorElement element_;
 };
 
 }  // namespace pm

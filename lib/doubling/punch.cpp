@@ -86,7 +86,7 @@ Surface punch_holes(const Surface& s, const std::vector<int>& center_vertices, d
   for (int x : center_vertices) {
     auto it = std::lower_bound(by_input.begin(), by_input.end(), std::pair<std::int64_t, int>(x, -1));
     if (it == by_input.end() || it->first != x)
-      throw Error(ErrorCode::usage, "punch_holes: no such center vertex in this surface", "vertex " + std::to_string(x));
+      throw Error(ErrorCode::usage, "punch_holes: no such center vertex in this surface", ErrorElement::vertex(x));
     centers.push_back(it->second);
   }
   std::sort(centers.begin(), centers.end());

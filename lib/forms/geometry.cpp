@@ -41,7 +41,7 @@ Geometry<T> compute_geometry(const Complex& complex, const std::vector<T>& sq_le
       throw Error(ErrorCode::degenerate_face,
                   "zero area or violated triangle inequality (squared lengths " + to_decimal(l0, 6) +
                       ", " + to_decimal(l1, 6) + ", " + to_decimal(l2, 6) + ")",
-                  "face " + std::to_string(f));
+                  ErrorElement::face(f));
     g.area[f] = A;
     const T four_a = 4 * A;
     g.cot[3 * f] = (l1 + l2 - l0) / four_a;

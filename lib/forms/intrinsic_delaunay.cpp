@@ -20,7 +20,7 @@ T cot_opposite(const Complex& c, const std::vector<T>& L, int h) {
   T A = triangle_area(a, b, d);
   if (!(A > 0))
     throw Error(ErrorCode::degenerate_face, "degenerate triangle during intrinsic flips",
-                "face " + std::to_string(Complex::face(h)));
+                ErrorElement::face(Complex::face(h)));
   return (b + d - a) / (4 * A);
 }
 

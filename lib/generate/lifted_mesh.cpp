@@ -37,11 +37,11 @@ QuotientSurface glue_lifted_mesh(const LiftedMesh& lift) {
   for (int f = 0; f < F; ++f) {
     const auto& t = lift.faces[f];
     for (int v : t)
-      if (v < 0 || v >= LV) throw Error(ErrorCode::internal, "lifted vertex out of range", "face " + std::to_string(f));
+      if (v < 0 || v >= LV) throw Error(ErrorCode::internal, "lifted vertex out of range", ErrorElement::face(f));
     const auto &p = lift.coords[t[0]], &q = lift.coords[t[1]], &r = lift.coords[t[2]];
     double det = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
     if (!(det > 0))
-      throw Error(ErrorCode::degenerate_face, "generated triangle is not positively oriented", "face " + std::to_string(f));
+      throw Error(ErrorCode::degenerate_face, "generated triangle is not positively oriented", ErrorElement::face(f));
   }
 
   // Lifted (tail, head, half-edge), sorted: a directed edge's half-edge by binary search.

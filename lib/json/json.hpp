@@ -1,11 +1,14 @@
 // periodmatrix: the JSON edge. The only module that reads or writes JSON (nlohmann::ordered_json
-// inside json.cpp; this header exposes strings and typed values only). Schema "periodmatrix/1",
-// README.md "Reading the output". Numbers at the working precision are decimal strings.
+// inside json.cpp; this header exposes strings and typed values only, so consumers need no JSON
+// library). Schema "periodmatrix/1", README.md "Reading the output". Numbers at the working
+// precision are decimal strings; bare numbers read from input keep their source text.
 #pragma once
 #include <string>
 #include <vector>
 
 #include "api/analysis.hpp"
+#include "extrapolate/extrapolate.hpp"
+#include "reduce/compare.hpp"
 
 namespace pm {
 
@@ -13,6 +16,7 @@ namespace pm {
 inline constexpr const char* kSchemaVersion = "periodmatrix/1";
 
 /// One component's object, exactly as in the CLI's `period --json` "components" array.
+/// A non-orientable component has no period object: Error(non_orientable).
 std::string to_json(const Analysis& analysis);
 /// The whole document {"schema", "input", "components": [...]} of `period --json`.
 std::string to_json(const std::vector<Analysis>& analyses, const std::string& input);
@@ -20,5 +24,51 @@ std::string to_json(const std::vector<Analysis>& analyses, const std::string& in
 std::string to_json(const Topology& topology);
 /// The whole `topology --json` document.
 std::string to_json(const std::vector<Topology>& topologies, const std::string& input);
+
+/// `compare --json`: {"equivalent", "mirror", "transform", "distance", ..., "scalar",
+/// "precision_bits", and for genus 1 "j1", "j2", "j_difference", "mirror_j_difference"}.
+/// Decimal strings have `digits` significant digits (0: round-trip digits of T).
+template <class T>
+std::string to_json(const CompareResult<T>& result, int digits = 0);
+
+/// `extrapolate --json`: {"schema", "kind": "extrapolation", "precision", "period_matrix",
+/// "error_estimate", "orders", "orders_estimated", "observed_orders", "reliable", "warnings",
+/// "weight_sum", "levels": [{"input", "faces", "period_matrix", "transform", "transform_from",
+/// "distance_to_finer"}]}; matrices with `digits` digits, orders rounded to 3 decimals.
+std::string to_json(const ExtrapolationResult<Mpfr>& result, const std::string& precision, int digits);
+
+// ---- reading ----------------------------------------------------------------------------------
+
+/// Limits of the reader: nesting depth and input size (nothing is allocated in proportion to a
+/// count read from the input).
+struct JsonLimits {
+  int max_depth = 256;
+  std::size_t max_bytes = std::size_t(1) << 28;  ///< 256 MiB
+};
+
+/// Extracts a period matrix from the JSON text of a document of one of these forms:
+///   {"period_matrix": {"re": [[..]], "im": [[..]]}, ...}
+///   {"components": [{"period_matrix": {...}}, ...], ...}   (the CLI's result; `component`-th)
+///   {"re": [[..]], "im": [[..]]}
+/// Entries are strings of decimal text or JSON numbers (their source text is kept, no digit is
+/// lost through a double). Throws Error(bad_token, ..., "line L col C") for malformed JSON
+/// (strict RFC 8259; duplicate keys rejected), Error(bad_token, ..., "<json path>") when the
+/// shape is wrong (not square, re/im mismatch, g = 0 or g > 64, non-numeric entry) and
+/// Error(usage) for a component out of range.
+PeriodMatrixText read_period_matrix_json(const std::string& text, int component = 0,
+                                         const JsonLimits& limits = {});
+/// The same for a file; Error(io) when it cannot be read, positions prefixed by the path.
+PeriodMatrixText read_period_matrix_file(const std::string& path, int component = 0,
+                                         const JsonLimits& limits = {});
+
+/// One curve of a reference file {"curves": {name: {"genus", "riemann_matrix": {"re", "im"},
+/// "j_invariant_exact"?}}} (e.g. ../shared/reference/riemann_matrices.json), in file order.
+struct ReferenceCurve {
+  std::string name;
+  int genus = 0;
+  PeriodMatrixText riemann_matrix;
+  std::string j_invariant_exact;  ///< decimal text, or empty
+};
+std::vector<ReferenceCurve> read_reference_curves(const std::string& path);
 
 }  // namespace pm

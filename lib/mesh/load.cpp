@@ -117,11 +117,17 @@ std::vector<Surface> load_surfaces(const std::string& path, const LoadOptions& o
   if (!mapped.mapped()) read = read_file_bytes(path);
   const std::string_view data = mapped.mapped() ? mapped.bytes() : std::string_view(read);
   const MeshFormat format = detect_format(path, data);
-  if (format == MeshFormat::pmi) return surfaces_from_intrinsic(read_pmi(data), options);
-  PolygonMesh mesh = read_polygons(data, format, options);
-  mapped.release();  // the text is not needed by validation
-  std::string().swap(read);
-  return surfaces_from_polygons(std::move(mesh), options);
+  std::vector<Surface> surfaces;
+  if (format == MeshFormat::pmi) {
+    surfaces = surfaces_from_intrinsic(read_pmi(data), options);
+  } else {
+    PolygonMesh mesh = read_polygons(data, format, options);
+    mapped.release();  // the text is not needed by validation
+    std::string().swap(read);
+    surfaces = surfaces_from_polygons(std::move(mesh), options);
+  }
+  for (std::size_t i = 0; i < surfaces.size(); ++i) surfaces[i].component = static_cast<int>(i);
+  return surfaces;
 }
 
 std::vector<Error> validate_file(const std::string& path, const LoadOptions& options) {

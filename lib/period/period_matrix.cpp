@@ -343,7 +343,7 @@ PeriodResult<T> compute_period_matrices(const Complex& complex, const std::vecto
         }
         if (s != 0)
           throw Error(ErrorCode::bad_cycles, "dual cochain " + std::to_string(k) + " is not closed",
-                      "face " + std::to_string(f));
+                      ErrorElement::face(f));
       }
       for (int k = 0; k < 2 * g; ++k)
         for (int l = 0; l < 2 * g; ++l) {

@@ -83,7 +83,7 @@ PeriodBounds<T> period_bounds(const PmMatrix<T>& H);
 // ---- diagnostics and the mesh-level driver ----------------------------------------------
 
 template <class T>
-struct MethodDiagnostics {
+struct PeriodDiagnostics {
   T symmetry_defect = 0;          ///< max entry of |Ω − Ωᵀ| (real and imaginary parts)
   std::vector<T> im_eigenvalues;  ///< eigenvalues of (Y + Yᵀ)/2, ascending
   T lambda_min_im = 0;            ///< the smallest of them
@@ -97,7 +97,7 @@ template <class T>
 struct MethodResult {
   std::string name;  ///< "energy", "gwy" (reading 1), "gwy-reading2"
   PeriodMatrix<T> omega;
-  MethodDiagnostics<T> diagnostics;
+  PeriodDiagnostics<T> diagnostics;
 };
 
 /// Computes a method's Ω and all its 2g×2g diagnostics from H, W (no solves).

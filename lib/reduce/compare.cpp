@@ -202,78 +202,6 @@ CompareResult<T> compare_period_matrices(const ComplexMatrix<T>& omega1,
   return res;
 }
 
-namespace {
-
-std::vector<std::vector<std::string>> read_square(const JsonValue& v, const std::string& path) {
-  if (!v.is_array()) throw Error(ErrorCode::bad_token, "expected an array of rows", path);
-  const auto& rows = v.as_array();
-  const std::size_t g = rows.size();
-  if (g == 0 || g > 64)
-    throw Error(ErrorCode::bad_token, "a period matrix must have 1..64 rows", path);
-  std::vector<std::vector<std::string>> out;
-  for (std::size_t i = 0; i < g; ++i) {
-    std::string rp = path + "[" + std::to_string(i) + "]";
-    if (!rows[i].is_array()) throw Error(ErrorCode::bad_token, "expected a row array", rp);
-    const auto& row = rows[i].as_array();
-    if (row.size() != g) throw Error(ErrorCode::bad_token, "the matrix is not square", rp);
-    std::vector<std::string> r;
-    for (std::size_t j = 0; j < g; ++j) {
-      std::string ep = rp + "[" + std::to_string(j) + "]";
-      if (row[j].is_string()) r.push_back(row[j].as_string());
-      else if (row[j].is_number()) r.push_back(row[j].number_text());
-      else throw Error(ErrorCode::bad_token, "expected a decimal string or number", ep);
-    }
-    out.push_back(std::move(r));
-  }
-  return out;
-}
-
-PeriodMatrixText read_re_im(const JsonValue& pm, const std::string& path) {
-  if (!pm.is_object()) throw Error(ErrorCode::bad_token, "expected an object {re, im}", path);
-  const JsonValue* re = pm.find("re");
-  const JsonValue* im = pm.find("im");
-  if (!re || !im) throw Error(ErrorCode::bad_token, "missing \"re\" or \"im\"", path);
-  PeriodMatrixText t;
-  t.re = read_square(*re, path + ".re");
-  t.im = read_square(*im, path + ".im");
-  if (t.re.size() != t.im.size())
-    throw Error(ErrorCode::bad_token, "\"re\" and \"im\" have different sizes", path);
-  return t;
-}
-
-}  // namespace
-
-PeriodMatrixText read_period_matrix_json(const JsonValue& doc, int component) {
-  if (!doc.is_object()) throw Error(ErrorCode::bad_token, "expected a JSON object", "$");
-  if (const JsonValue* pm = doc.find("period_matrix")) {
-    if (component != 0)
-      throw Error(ErrorCode::usage, "the document holds a single period matrix",
-                  "component " + std::to_string(component));
-    return read_re_im(*pm, "$.period_matrix");
-  }
-  if (const JsonValue* comps = doc.find("components")) {
-    if (!comps->is_array())
-      throw Error(ErrorCode::bad_token, "\"components\" must be an array", "$.components");
-    const auto& list = comps->as_array();
-    if (component < 0 || static_cast<std::size_t>(component) >= list.size())
-      throw Error(ErrorCode::usage,
-                  "component out of range (the document has " + std::to_string(list.size()) + ")",
-                  "component " + std::to_string(component));
-    std::string path = "$.components[" + std::to_string(component) + "]";
-    const JsonValue* pm = list[component].find("period_matrix");
-    if (!pm) throw Error(ErrorCode::bad_token, "missing \"period_matrix\"", path);
-    return read_re_im(*pm, path + ".period_matrix");
-  }
-  if (doc.find("re") && doc.find("im")) {
-    if (component != 0)
-      throw Error(ErrorCode::usage, "the document holds a single period matrix",
-                  "component " + std::to_string(component));
-    return read_re_im(doc, "$");
-  }
-  throw Error(ErrorCode::bad_token,
-              "no \"period_matrix\", \"components\" or {\"re\", \"im\"} in the document", "$");
-}
-
 template <class T>
 ComplexMatrix<T> period_matrix_from_text(const PeriodMatrixText& text) {
   const int g = text.genus();
@@ -296,73 +224,6 @@ CompareResult<T> compare_period_matrix_text(const PeriodMatrixText& a, const Per
                                     parse_scalar<T>(tol), options);
 }
 
-template <class T>
-JsonValue compare_result_to_json(const CompareResult<T>& r, int digits) {
-  JsonValue out = JsonValue::make_object();
-  out.set("equivalent", JsonValue::make_bool(r.equivalent));
-  out.set("mirror", JsonValue::make_bool(r.mirror));
-  JsonValue rows = JsonValue::make_array();
-  for (Eigen::Index i = 0; i < r.transform.rows(); ++i) {
-    JsonValue row = JsonValue::make_array();
-    for (Eigen::Index j = 0; j < r.transform.cols(); ++j)
-      row.push_back(JsonValue::make_number(static_cast<long long>(r.transform(i, j))));
-    rows.push_back(std::move(row));
-  }
-  out.set("transform", std::move(rows));
-  out.set("distance", JsonValue::make_string(to_decimal(r.distance, digits)));
-  out.set("distance_is_lower_bound", JsonValue::make_bool(r.distance_is_lower_bound));
-  out.set("direct_distance", JsonValue::make_string(to_decimal(r.direct_distance, digits)));
-  out.set("direct_distance_is_lower_bound", JsonValue::make_bool(r.direct_lower_bound));
-  out.set("mirror_distance", JsonValue::make_string(to_decimal(r.mirror_distance, digits)));
-  out.set("mirror_distance_is_lower_bound", JsonValue::make_bool(r.mirror_lower_bound));
-  out.set("genus", JsonValue::make_number(static_cast<long long>(r.genus)));
-  out.set("scalar", JsonValue::make_string(ScalarTraits<T>::name()));
-  out.set("precision_bits", JsonValue::make_number(static_cast<long long>(ScalarTraits<T>::bits())));
-  if (r.has_j) {
-    auto pair = [&](const ComplexScalar<T>& z) {
-      return JsonValue::make_array({JsonValue::make_string(to_decimal(z.re, digits)),
-                                    JsonValue::make_string(to_decimal(z.im, digits))});
-    };
-    out.set("j1", pair(r.j1));
-    out.set("j2", pair(r.j2));
-    out.set("j_difference", JsonValue::make_string(to_decimal(r.j_difference, digits)));
-    out.set("mirror_j_difference", JsonValue::make_string(to_decimal(r.mirror_j_difference, digits)));
-  }
-  return out;
-}
-
-namespace {
-
-template <class T>
-JsonValue compare_documents_at(const PeriodMatrixText& a, const PeriodMatrixText& b,
-                               const std::string& tol) {
-  return compare_result_to_json(compare_period_matrix_text<T>(a, b, tol));
-}
-
-// Restores the MPFR default precision on scope exit.
-struct MpfrPrecisionScope {
-  int saved = mpfr_precision_bits();
-  ~MpfrPrecisionScope() { set_mpfr_precision_bits(saved); }
-};
-
-}  // namespace
-
-JsonValue compare_period_matrix_documents(const JsonValue& a, int ca, const JsonValue& b, int cb,
-                                          const std::string& tol, const std::string& scalar,
-                                          int mpfr_bits) {
-  PeriodMatrixText ta = read_period_matrix_json(a, ca);
-  PeriodMatrixText tb = read_period_matrix_json(b, cb);
-  if (scalar == "double") return compare_documents_at<double>(ta, tb, tol);
-  if (scalar == "long-double") return compare_documents_at<long double>(ta, tb, tol);
-  if (scalar == "float128") return compare_documents_at<Float128>(ta, tb, tol);
-  if (scalar == "mpfr") {
-    MpfrPrecisionScope scope;
-    set_mpfr_precision_bits(mpfr_bits);
-    return compare_documents_at<Mpfr>(ta, tb, tol);
-  }
-  throw Error(ErrorCode::unsupported_precision, "unknown scalar", scalar);
-}
-
 #define PM_X(T)                                                                              \
   template T pair_distance<T>(const ComplexMatrix<T>&, const ComplexMatrix<T>&);             \
   template std::vector<std::pair<IntMatrix, T>> find_symplectic_matches<T>(                  \
@@ -372,8 +233,7 @@ JsonValue compare_period_matrix_documents(const JsonValue& a, int ca, const Json
   template ComplexMatrix<T> period_matrix_from_text<T>(const PeriodMatrixText&);             \
   template CompareResult<T> compare_period_matrix_text<T>(                                   \
       const PeriodMatrixText&, const PeriodMatrixText&, const std::string&,                  \
-      const CompareOptions&);                                                                \
-  template JsonValue compare_result_to_json<T>(const CompareResult<T>&, int);
+      const CompareOptions&);
 PM_INSTANTIATE_FLOAT_SCALARS(PM_X)
 #undef PM_X
 

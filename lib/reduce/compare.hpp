@@ -19,7 +19,6 @@
 #include <string>
 #include <vector>
 
-#include "core/json.hpp"
 #include "reduce/modular.hpp"
 #include "reduce/symplectic.hpp"
 
@@ -81,20 +80,12 @@ CompareResult<T> compare_period_matrices(const ComplexMatrix<T>& omega1,
                                          const ComplexMatrix<T>& omega2, const T& tol,
                                          const CompareOptions& options = {});
 
-/// A period matrix as decimal text, row-major g×g, real and imaginary parts.
+/// A period matrix as decimal text, row-major g×g, real and imaginary parts (the JSON edge
+/// reads one from a document, keeping every digit).
 struct PeriodMatrixText {
   std::vector<std::vector<std::string>> re, im;
   int genus() const { return static_cast<int>(re.size()); }
 };
-
-/// Extracts a period matrix from a JSON document of one of these forms:
-///   {"period_matrix": {"re": [[..]], "im": [[..]]}, ...}
-///   {"components": [{"period_matrix": {...}}, ...], ...}   (the CLI's result; `component`-th)
-///   {"re": [[..]], "im": [[..]]}
-/// Entries are strings of decimal text or JSON numbers (their source text is kept). Throws
-/// Error(bad_token, ..., "<json path>") when the shape is wrong (not square, re/im mismatch,
-/// g = 0 or g > 64, non-numeric entry) and Error(usage) for a component out of range.
-PeriodMatrixText read_period_matrix_json(const JsonValue& document, int component = 0);
 
 /// The text converted to T with parse_scalar<T> (Error(bad_token) on a bad number).
 template <class T>
@@ -105,19 +96,5 @@ template <class T>
 CompareResult<T> compare_period_matrix_text(const PeriodMatrixText& a, const PeriodMatrixText& b,
                                             const std::string& tol,
                                             const CompareOptions& options = {});
-
-/// {"equivalent": bool, "mirror": bool, "transform": [[int]], "distance": "decimal",
-///  "distance_is_lower_bound": bool, "direct_distance": .., "mirror_distance": ..,
-///  "genus": g, "scalar": name, and for genus 1 "j1", "j2": ["re", "im"], "j_difference"}.
-/// Decimal strings have `digits` significant digits (0: round-trip digits of T).
-template <class T>
-JsonValue compare_result_to_json(const CompareResult<T>& result, int digits = 0);
-
-/// One call for the CLI: reads both documents' period matrices (components ca, cb), compares at
-/// the named precision ("double", "long-double", "float128", "mpfr" with mpfr_bits) and returns
-/// compare_result_to_json. Error(unsupported_precision) for an unknown scalar name.
-JsonValue compare_period_matrix_documents(const JsonValue& a, int ca, const JsonValue& b, int cb,
-                                          const std::string& tol, const std::string& scalar,
-                                          int mpfr_bits = 256);
 
 }  // namespace pm

@@ -150,7 +150,7 @@ CertifiedEnclosure certify_im_period(const Complex& c, const std::vector<Rationa
     Rational sixteen_area_sq = 2 * (a * b + b * cc + cc * a) - (a * a + b * b + cc * cc);
     if (!(sixteen_area_sq > 0))
       throw Error(ErrorCode::degenerate_face, "zero area or violated triangle inequality",
-                  "face " + std::to_string(f));
+                  ErrorElement::face(f));
     Interval inv_four_area = reciprocal(sqrt_rational(sixteen_area_sq), "4A");
     for (int i = 0; i < 3; ++i) {
       Rational num = (*l[(i + 1) % 3] + *l[(i + 2) % 3] - *l[i]) / 2;  // exact

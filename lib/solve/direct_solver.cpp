@@ -15,7 +15,7 @@ Eigen::SparseMatrix<T> pinned_laplacian_matrix(const WeightedLaplacian<T>& lapla
   const int n = laplacian.num_vertices;
   const int p = laplacian.pinned;
   if (n < 1 || p < 0 || p >= n)
-    throw Error(ErrorCode::usage, "pinned vertex out of range", "vertex " + std::to_string(p));
+    throw Error(ErrorCode::usage, "pinned vertex out of range", ErrorElement::vertex(p));
   auto reduced = [p](int v) { return v < p ? v : v - 1; };
   std::vector<Eigen::Triplet<T>> triplets;
   triplets.reserve(4 * laplacian.edges.size());

@@ -143,13 +143,13 @@ std::vector<Rational> exact_cotan_weights(const Complex& complex,
     Rational sixteen_area_sq = 2 * (a * b + b * c + c * a) - (a * a + b * b + c * c);
     if (!(sixteen_area_sq > 0))
       throw Error(ErrorCode::degenerate_face, "zero area or violated triangle inequality",
-                  "face " + std::to_string(f));
+                  ErrorElement::face(f));
     std::optional<Rational> four_area = exact_rational_sqrt(sixteen_area_sq);
     if (!four_area)
       throw Error(ErrorCode::not_rational,
                   "16A^2 = " + sixteen_area_sq.str() + " is not a rational square, so the cotangent "
                   "weights are irrational; use a floating precision",
-                  "face " + std::to_string(f));
+                  ErrorElement::face(f));
     const Rational* l[3] = {&a, &b, &c};
     for (int i = 0; i < 3; ++i) {
       // cot of the angle opposite half-edge 3f+i (at corner i+2) = (l_{i+1} + l_{i+2} - l_i)/(4A)
@@ -224,7 +224,7 @@ ExactLaplacianSolver::ExactLaplacianSolver(int num_vertices, const std::vector<s
       throw Error(ErrorCode::numerical_failure,
                   "exact LDL^T: pivot <= 0 (the pinned Laplacian is not positive definite; is the "
                   "complex connected?)",
-                  "vertex " + std::to_string(vertex_of_new_[k]));
+                  ErrorElement::vertex(vertex_of_new_[k]));
     std::vector<std::pair<int, Rational>> row(upper[k].begin(), upper[k].end());
     std::map<int, Rational>().swap(upper[k]);
     auto& col = columns_[k];
@@ -336,7 +336,7 @@ ExactPeriodData exact_periods(const Complex& complex, const std::vector<Rational
       for (int i = 0; i < 3; ++i) s += complex.sign(3 * f + i) * cochains[k][complex.he_edge[3 * f + i]];
       if (s != 0)
         throw Error(ErrorCode::bad_cycles, "cochain " + std::to_string(k) + " is not closed",
-                    "face " + std::to_string(f));
+                    ErrorElement::face(f));
     }
   }
   ExactPeriodData out;

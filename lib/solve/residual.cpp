@@ -31,7 +31,7 @@ LaplacianOperator<T>::LaplacianOperator(const WeightedLaplacian<T>& L)
     throw Error(ErrorCode::usage, "WeightedLaplacian: weights and edges differ in length");
   if (num_vertices_ < 1 || pinned_ < 0 || pinned_ >= num_vertices_)
     throw Error(ErrorCode::usage, "WeightedLaplacian: pinned vertex out of range",
-                "vertex " + std::to_string(pinned_));
+                ErrorElement::vertex(pinned_));
   std::vector<int> degree(num_vertices_, 0);
   std::vector<double> row_sum(num_vertices_, 0.0);
   for (std::size_t e = 0; e < edges_.size(); ++e) {

@@ -20,6 +20,20 @@ int set_mpfr_precision_bits(int bits) {
   }
 }
 
+namespace {
+std::recursive_mutex& mpfr_default_precision_mutex() {
+  static std::recursive_mutex m;
+  return m;
+}
+}  // namespace
+
+MpfrPrecisionGuard::MpfrPrecisionGuard(int bits)
+    : lock_(mpfr_default_precision_mutex()), saved_digits10_(Mpfr::default_precision()) {
+  bits_ = set_mpfr_precision_bits(bits);
+}
+
+MpfrPrecisionGuard::~MpfrPrecisionGuard() { Mpfr::default_precision(saved_digits10_); }
+
 int mpfr_precision_bits() {
   Mpfr probe = 0;
   return static_cast<int>(mpfr_get_prec(probe.backend().data()));

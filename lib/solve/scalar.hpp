@@ -11,6 +11,7 @@
 #include <boost/multiprecision/gmp.hpp>
 #include <boost/multiprecision/mpfr.hpp>
 #include <cmath>
+#include <mutex>
 #include <string>
 
 namespace pm {
@@ -29,6 +30,24 @@ using BigInt = boost::multiprecision::number<boost::multiprecision::gmp_int,
 int set_mpfr_precision_bits(int bits);
 /// The precision in bits of Mpfr values created now.
 int mpfr_precision_bits();
+
+/// Sets the MPFR working precision (set_mpfr_precision_bits) for a scope and restores the
+/// caller's default exactly on exit. Boost's default MPFR precision is process-wide, so a guard
+/// also holds one process-wide recursive lock: the MPFR sections of concurrent analyses run one
+/// after another and give the bits of sequential calls; nested guards in one thread are fine.
+class MpfrPrecisionGuard {
+ public:
+  explicit MpfrPrecisionGuard(int bits);
+  ~MpfrPrecisionGuard();
+  MpfrPrecisionGuard(const MpfrPrecisionGuard&) = delete;
+  MpfrPrecisionGuard& operator=(const MpfrPrecisionGuard&) = delete;
+  int bits() const { return bits_; }  ///< the effective bits
+
+ private:
+  std::unique_lock<std::recursive_mutex> lock_;
+  unsigned saved_digits10_;
+  int bits_;
+};
 
 /// Per-scalar facts and the few functions generic code needs. Generic code calls pm::sqrt_s etc.
 /// rather than std:: or boost:: directly, so every scalar in the set works the same way.

@@ -98,7 +98,7 @@ GeneratorSystem build_system(const Complex& c, const TreeCotree& t, bool with_du
         rest += c.sign(h) * z[c.he_edge[h]];
       }
       if (p < 0) {
-        if (rest != 0) throw Error(ErrorCode::internal, "reverse peeling: root face not closed", "face " + std::to_string(f));
+        if (rest != 0) throw Error(ErrorCode::internal, "reverse peeling: root face not closed", ErrorElement::face(f));
       } else {
         z[p] = -c.sign(hp) * rest;
       }
@@ -135,7 +135,7 @@ void order_cotree(const Complex& c, const std::vector<char>& is_cotree, TreeCotr
 
 void check_root(const Complex& c, int root_vertex) {
   if (root_vertex < 0 || root_vertex >= c.num_vertices)
-    throw Error(ErrorCode::usage, "root vertex out of range", "vertex " + std::to_string(root_vertex));
+    throw Error(ErrorCode::usage, "root vertex out of range", ErrorElement::vertex(root_vertex));
 }
 
 }  // namespace
@@ -208,7 +208,7 @@ GeneratorSystem seed_generators(const Complex& c, int root_vertex, int root_face
   check_root(c, root_vertex);
   const int F = c.num_faces(), E = c.num_edges(), V = c.num_vertices;
   if (root_face < 0 || root_face >= F)
-    throw Error(ErrorCode::usage, "root face out of range", "face " + std::to_string(root_face));
+    throw Error(ErrorCode::usage, "root face out of range", ErrorElement::face(root_face));
   // Algorithm 1: breadth-first peeling. A face is glued along its first half-edge whose twin
   // face is already in the domain; those gluing edges form a spanning tree of the dual graph.
   TreeCotree t;

@@ -95,7 +95,7 @@ std::vector<std::pair<int, int>> left_push_crossings(const Complex& c, const Wal
       out.emplace_back(c.he_edge[h], c.sign(h));
       h = c.he_twin[Complex::prev(h)];
       if (++guard > static_cast<size_t>(c.num_halfedges()))
-        throw Error(ErrorCode::internal, "vertex rotation does not close", "vertex " + std::to_string(c.tail(g_out)));
+        throw Error(ErrorCode::internal, "vertex rotation does not close", ErrorElement::vertex(c.tail(g_out)));
     }
   }
   return out;
@@ -197,7 +197,7 @@ void require_closed_orientable_connected(const Complex& c, const char* what) {
   std::vector<char> used(c.num_vertices, 0);
   for (int v : c.he_vertex) used[v] = 1;
   for (int v = 0; v < c.num_vertices; ++v)
-    if (!used[v]) throw Error(ErrorCode::usage, std::string(what) + ": isolated vertex", "vertex " + std::to_string(v));
+    if (!used[v]) throw Error(ErrorCode::usage, std::string(what) + ": isolated vertex", ErrorElement::vertex(v));
   std::vector<int> parent(c.num_vertices);
   for (int v = 0; v < c.num_vertices; ++v) parent[v] = v;
   auto find = [&](int x) {

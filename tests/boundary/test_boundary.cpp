@@ -9,14 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "core/json.hpp"
+#include <periodmatrix/periodmatrix.hpp>
 #include "doubling/adapted_basis.hpp"
 #include "doubling/doubling.hpp"
 #include "forms/geometry.hpp"
 #include "generate/reference_surfaces.hpp"
 #include "mesh/load.hpp"
 #include "period/period_matrix.hpp"
-#include "pipeline/analysis.hpp"
 #include "pipeline/real_basis.hpp"
 #include "reduce/compare.hpp"
 #include "topology/symplectic.hpp"
@@ -60,10 +59,10 @@ ComplexMatrix<double> as_complex(const PeriodMatrix<double>& o) { return {o.re, 
 bool shared_available() { return std::filesystem::exists(PM_SHARED_DIR); }
 
 ComplexMatrix<double> reference_matrix(const std::string& name) {
-  JsonValue doc = read_json_file(std::string(PM_SHARED_DIR) + "/reference/riemann_matrices.json",
-                                 JsonLimits{});
-  const JsonValue& m = doc.at("curves").at(name).at("riemann_matrix");
-  return period_matrix_from_text<double>(read_period_matrix_json(m));
+  for (const ReferenceCurve& c : read_reference_curves(std::string(PM_SHARED_DIR) + "/reference/riemann_matrices.json"))
+    if (c.name == name) return period_matrix_from_text<double>(c.riemann_matrix);
+  FAIL("no reference curve " << name);
+  return {};
 }
 
 double distance_to(const PeriodMatrix<double>& omega, const ComplexMatrix<double>& ref) {
@@ -124,13 +123,13 @@ TEST_CASE("doubled annulus: tau = i log(r2/r1)/pi, second-order convergence, Re 
   CHECK(errors[1] / errors[2] >= 3.0);
 }
 
-TEST_CASE("doubled annulus through period_json: the pipeline's adapted basis, Re tau = 0") {
+TEST_CASE("doubled annulus through analyze: the pipeline's adapted basis, Re tau = 0") {
   const double pi = std::acos(-1.0);
   Surface s = planar_annulus(0.25, 1.0, 8, static_cast<int>(std::lround(2 * pi * 8 / std::log(4.0))));
-  JsonValue j = period_json(s, 0, AnalysisOptions{});
-  CHECK(j.at("double_genus").number_text() == "1");
-  double re = std::stod(j.at("period_matrix").at("re").as_array()[0].as_array()[0].as_string());
-  double im = std::stod(j.at("period_matrix").at("im").as_array()[0].as_array()[0].as_string());
+  Analysis j = analyze(s, AnalysisOptions{});
+  CHECK(j.double_genus == 1);
+  double re = j.omega()(0, 0).real();
+  double im = j.omega()(0, 0).imag();
   CHECK(std::fabs(re) <= 1e-12);
   CHECK(std::fabs(im - std::log(4.0) / pi) <= 1e-2 * std::log(4.0) / pi);
 }

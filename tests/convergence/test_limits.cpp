@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <numbers>
 
-#include "core/json.hpp"
+#include "json/json.hpp"
 #include "extrapolate/extrapolate.hpp"
 #include "generate/reference_surfaces.hpp"
 #include "generate/subdivide.hpp"
@@ -112,8 +112,10 @@ TEST_CASE("sphere cover, genus 2: the Bolza curve (inf a branch point) at order 
     MESSAGE("skipped: " << path << " is absent");
     return;
   }
-  JsonValue doc = read_json_file(path);
-  auto ref = period_matrix_from_text<double>(read_period_matrix_json(doc.at("curves").at("g2_bolza").at("riemann_matrix")));
+  ComplexMatrix<double> ref;
+  for (const ReferenceCurve& c : read_reference_curves(path))
+    if (c.name == "g2_bolza") ref = period_matrix_from_text<double>(c.riemann_matrix);
+  REQUIRE(ref.re.rows() == 2);
   std::vector<SpherePoint> b = {{{0, 0}}, {{1, 0}}, {{-1, 0}}, {{0, 1}}, {{0, -1}}};  // inf added
   std::vector<double> err;
   std::vector<long long> faces;

@@ -1,6 +1,6 @@
-// Helpers of the integration tests: the whole library through its public API (pipeline/analysis.hpp
-// produces the JSON the CLI prints; reduce/compare.hpp reads its period matrices back, so the
-// tests see exactly the printed decimal strings).
+// Helpers of the integration tests: the whole library through its public API
+// (<periodmatrix/periodmatrix.hpp>); Ω is read back from the decimal strings the CLI prints, so the
+// tests see exactly the printed digits.
 #pragma once
 #include <doctest/doctest.h>
 
@@ -15,19 +15,19 @@
 
 #include "core/complex.hpp"
 #include "core/error.hpp"
-#include "core/json.hpp"
-#include "mesh/load.hpp"
-#include "pipeline/analysis.hpp"
-#include "reduce/compare.hpp"
+#include <periodmatrix/periodmatrix.hpp>
 
 namespace integration {
 
 using Omega = pm::ComplexMatrix<double>;
 
-/// The energy (default) period matrix of a period_json component, or that of `method`.
-inline Omega omega_of(const pm::JsonValue& component, const std::string& method = "energy") {
-  const pm::JsonValue& m = component.at("methods").at(method);
-  return pm::period_matrix_from_text<double>(pm::read_period_matrix_json(m));
+/// The energy (default) period matrix of an analysis, or that of `method`, from its decimals.
+inline Omega omega_of(const pm::Analysis& component, const std::string& method = "energy") {
+  const pm::DecimalMatrix& d = component.omega_decimal(pm::parse_method(method));
+  pm::PeriodMatrixText t;
+  t.re = d.re;
+  t.im = d.im;
+  return pm::period_matrix_from_text<double>(t);
 }
 
 inline double max_abs(const Omega& a) {
@@ -57,35 +57,23 @@ inline double symmetry_defect(const Omega& a) {
   return d / max_abs(a);
 }
 
-inline double decimal(const pm::JsonValue& v) { return std::stod(v.is_string() ? v.as_string() : v.number_text()); }
-
-/// The JSON cycles of a component as vertex lists (input numbering).
-inline std::vector<std::vector<std::int64_t>> cycles_of(const pm::JsonValue& component) {
-  std::vector<std::vector<std::int64_t>> out;
-  for (const auto& c : component.at("cycles").as_array()) {
-    out.emplace_back();
-    for (const auto& v : c.as_array()) out.back().push_back(std::stoll(v.number_text()));
-  }
-  return out;
-}
+/// The cycles of a component as vertex lists (input numbering).
+inline std::vector<std::vector<std::int64_t>> cycles_of(const pm::Analysis& component) { return component.cycles; }
 
 /// intersection_matrix == J = [[0, I], [-I, 0]] of size 2g.
-inline bool intersection_is_j(const pm::JsonValue& component, int g) {
-  const auto& rows = component.at("intersection_matrix").as_array();
-  if (static_cast<int>(rows.size()) != 2 * g) return false;
-  for (int i = 0; i < 2 * g; ++i) {
-    const auto& r = rows[i].as_array();
-    if (static_cast<int>(r.size()) != 2 * g) return false;
+inline bool intersection_is_j(const pm::Topology& component, int g) {
+  const auto& m = component.intersection_matrix;
+  if (m.rows() != 2 * g || m.cols() != 2 * g) return false;
+  for (int i = 0; i < 2 * g; ++i)
     for (int k = 0; k < 2 * g; ++k) {
       long long want = (k == i + g) ? 1 : (i == k + g) ? -1 : 0;
-      if (std::stoll(r[k].number_text()) != want) return false;
+      if (m(i, k) != want) return false;
     }
-  }
   return true;
 }
 
 /// The energy matrices of two components compared with the Sp(2g, Z) search of reduce/compare.
-inline pm::CompareResult<double> compare_energy(const pm::JsonValue& a, const pm::JsonValue& b, double tol = 1e-8) {
+inline pm::CompareResult<double> compare_energy(const pm::Analysis& a, const pm::Analysis& b, double tol = 1e-8) {
   return pm::compare_period_matrices<double>(omega_of(a), omega_of(b), tol);
 }
 
@@ -124,9 +112,7 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// period_json of the only component of `s` with the given options.
-inline pm::JsonValue analyse(const pm::Surface& s, const pm::AnalysisOptions& o = {}) {
-  return pm::period_json(s, 0, o);
-}
+/// pm::analyze of the only component of `s` with the given options.
+inline pm::Analysis analyse(const pm::Surface& s, const pm::AnalysisOptions& o = {}) { return pm::analyze(s, o); }
 
 }  // namespace integration

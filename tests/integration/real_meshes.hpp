@@ -28,34 +28,33 @@ inline void check_real_mesh(const RealMesh& m) {
   auto t0 = std::chrono::steady_clock::now();
   std::vector<pm::Surface> surfaces = pm::load_surfaces(path);
   REQUIRE(surfaces.size() == 1);
-  pm::JsonValue c = analyse(surfaces[0]);
+  pm::Analysis c = analyse(surfaces[0]);
   const double seconds = seconds_since(t0);
   MESSAGE(name << ": genus " << m.genus << ", " << surfaces[0].complex.num_faces() << " faces, " << seconds
-                  << " s (load + period_json)");
-  CHECK(std::stoi(c.at("genus").number_text()) == m.genus);
-  CHECK(std::stoi(c.at("boundary_loops").number_text()) == 0);
-  const auto& betti = c.at("betti").as_array();
-  CHECK(std::stoi(betti[1].number_text()) == 2 * m.genus);
-  REQUIRE(c.at("cycles").as_array().size() == static_cast<size_t>(2 * m.genus));
+                  << " s (load + analyze)");
+  CHECK(c.genus == m.genus);
+  CHECK(c.boundary_loops == 0);
+  CHECK(c.betti[1] == 2 * m.genus);
+  REQUIRE(c.cycles.size() == static_cast<size_t>(2 * m.genus));
   for (const auto& cyc : cycles_of(c)) CHECK((cyc.size() >= 2 && cyc.front() == cyc.back()));
   CHECK(intersection_is_j(c, m.genus));
 
   const Omega energy = omega_of(c);
   CHECK(energy.rows() == m.genus);
-  CHECK(pm::read_period_matrix_json(c).re == pm::read_period_matrix_json(c.at("methods").at("energy")).re);
+  CHECK(c.omega() == c.omega(pm::Method::energy));
   CHECK(symmetry_defect(energy) < 1e-10);
   const double lmin = lambda_min_im(energy);
   CHECK(lmin > 0);
   Eigen::MatrixXd y = (energy.im + energy.im.transpose()) / 2;
   CHECK(Eigen::LLT<Eigen::MatrixXd>(y).info() == Eigen::Success);
-  const pm::JsonValue& ed = c.at("methods").at("energy").at("diagnostics");
-  CHECK(decimal(ed.at("lambda_min_im")) > 0);
+  const pm::MethodDiagnostics& ed = c.method_result(pm::Method::energy).diagnostics;
+  CHECK(ed.lambda_min_im > 0);
   // the diagnostics' λ_min is the one of the printed matrix (to the printed 6 digits)
-  CHECK(std::fabs(decimal(ed.at("lambda_min_im")) - lmin) <= 1e-5 * std::fabs(lmin));
+  CHECK(std::fabs(std::stod(ed.text.lambda_min_im) - lmin) <= 1e-5 * std::fabs(lmin));
 
-  const pm::JsonValue& gd = c.at("methods").at("gwy").at("diagnostics");
-  REQUIRE(gd.find("symmetry_defect") != nullptr);
-  const double gwy_defect = decimal(gd.at("symmetry_defect"));
+  const pm::MethodDiagnostics& gd = c.method_result(pm::Method::gwy).diagnostics;
+  REQUIRE(gd.present);
+  const double gwy_defect = gd.symmetry_defect;
   CHECK(std::isfinite(gwy_defect));
   CHECK(gwy_defect >= 0);
   MESSAGE(name << ": energy lambda_min(Im) = " << lmin << ", gwy symmetry defect = " << gwy_defect

@@ -34,7 +34,7 @@ void check_root_covariance(const Surface& s, int genus, const std::vector<int>& 
   const std::vector<double> lengths = lengths_of(s);
   AnalysisOptions o0;
   o0.root_vertex = roots[0];
-  JsonValue j0 = analyse(s, o0);
+  Analysis j0 = analyse(s, o0);
   BasisOptions b0;
   b0.root_vertex = roots[0];
   SymplecticBasis basis0 = compute_symplectic_basis(s.complex, lengths, b0);
@@ -46,7 +46,7 @@ void check_root_covariance(const Surface& s, int genus, const std::vector<int>& 
     CAPTURE(root);
     AnalysisOptions o;
     o.root_vertex = root;
-    JsonValue j = analyse(s, o);
+    Analysis j = analyse(s, o);
     CHECK(intersection_is_j(j, genus));
     BasisOptions b;
     b.root_vertex = root;

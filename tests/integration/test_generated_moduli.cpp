@@ -1,5 +1,5 @@
 // Generated flat tori through the whole pipeline: the modulus given as exact text ("0.17",
-// "-15/149") and as a double describe the same torus, and period_json returns it (flat tori are
+// "-15/149") and as a double describe the same torus, and analyze returns it (flat tori are
 // reproduced to rounding, proofs/flat-torus.md), compared SL(2, Z)-reduced because the basis is
 // the program's choice. Decimal text with a leading zero is decimal (not octal).
 #include <cmath>
@@ -24,8 +24,8 @@ std::complex<double> reduced(std::complex<double> t) {
 }
 
 std::complex<double> tau_of(const Surface& s, const std::string& method) {
-  JsonValue c = analyse(s);
-  REQUIRE(std::stoi(c.at("genus").number_text()) == 1);
+  Analysis c = analyse(s);
+  REQUIRE(c.genus == 1);
   Omega o = omega_of(c, method);
   return {o.re(0, 0), o.im(0, 0)};
 }

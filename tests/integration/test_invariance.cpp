@@ -1,7 +1,7 @@
 // The period matrix is a conformal invariant of the surface: it does not change under rigid
 // motions and scaling of the embedding (the cotan weights are scale-invariant functions of the
 // edge lengths), and does not depend on the labels of vertices and faces. Through the whole
-// pipeline (pm::period_json): the same cycles give the same Ω to rounding; the program's own
+// pipeline (pm::analyze): the same cycles give the same Ω to rounding; the program's own
 // basis may change (ties in the greedy loops), so computed Ω are compared up to Sp(2g, Z).
 #include <cmath>
 
@@ -30,11 +30,11 @@ Surface moved(const Surface& s, double scale, std::array<double, 3> shift) {
 }
 
 void check_motion_invariance(const Surface& s, int genus) {
-  JsonValue ref = analyse(s);
-  REQUIRE(std::stoi(ref.at("genus").number_text()) == genus);
+  Analysis ref = analyse(s);
+  REQUIRE(ref.genus == genus);
   const Omega ref_energy = omega_of(ref), ref_gwy = omega_of(ref, "gwy");
   AnalysisOptions same_cycles;
-  same_cycles.user_cycles = cycles_of(ref);
+  same_cycles.cycles = cycles_of(ref);
   struct Motion {
     const char* name;
     double scale;
@@ -47,12 +47,12 @@ void check_motion_invariance(const Surface& s, int genus) {
     CAPTURE(name);
     Surface t = moved(s, m.scale, m.shift);
     // 1. the original cycles: the same Ω (energy and gwy) up to rounding
-    JsonValue fixed = analyse(t, same_cycles);
+    Analysis fixed = analyse(t, same_cycles);
     CHECK(intersection_is_j(fixed, genus));
     CHECK(relative_difference(omega_of(fixed), ref_energy) < 1e-12);
     CHECK(relative_difference(omega_of(fixed, "gwy"), ref_gwy) < 1e-12);
     // 2. the program's own basis: Sp(2g, Z)-equivalent to the original Ω, not mirrored
-    JsonValue own = analyse(t);
+    Analysis own = analyse(t);
     CHECK(intersection_is_j(own, genus));
     CompareResult<double> r = compare_energy(ref, own);
     CHECK(r.equivalent);
@@ -83,7 +83,7 @@ Surface relabelled(const Surface& s, const std::vector<int>& perm, const std::ve
 void check_relabelling_invariance(const Surface& s, int genus, std::uint64_t seed) {
   REQUIRE(s.input_vertex.size() == static_cast<size_t>(s.complex.num_vertices));
   for (int v = 0; v < s.complex.num_vertices; ++v) REQUIRE(s.input_vertex[v] == v);  // generators: identity
-  JsonValue ref = analyse(s);
+  Analysis ref = analyse(s);
   const std::vector<int> perm = fixed_permutation(s.complex.num_vertices, seed);
   const std::vector<int> face_perm = fixed_permutation(s.complex.num_faces(), seed + 1);
   Surface t = relabelled(s, perm, face_perm);
@@ -91,7 +91,7 @@ void check_relabelling_invariance(const Surface& s, int genus, std::uint64_t see
   CHECK(t.complex.num_edges() == s.complex.num_edges());
 
   // 1. its own basis: Ω is Sp(2g, Z)-equivalent (same orientation)
-  JsonValue own = analyse(t);
+  Analysis own = analyse(t);
   CHECK(intersection_is_j(own, genus));
   CompareResult<double> r = compare_energy(ref, own);
   CHECK(r.equivalent);
@@ -102,12 +102,12 @@ void check_relabelling_invariance(const Surface& s, int genus, std::uint64_t see
   AnalysisOptions carried;
   for (auto c : cycles_of(ref)) {
     for (auto& v : c) v = perm[v];
-    carried.user_cycles.push_back(c);
+    carried.cycles.push_back(c);
   }
-  JsonValue mapped = analyse(t, carried);
+  Analysis mapped = analyse(t, carried);
   CHECK(intersection_is_j(mapped, genus));
   // the reported cycles are the mapped ones (input numbering of the relabelled mesh)
-  CHECK(cycles_of(mapped) == carried.user_cycles);
+  CHECK(cycles_of(mapped) == carried.cycles);
   CHECK(relative_difference(omega_of(mapped), omega_of(ref)) < 1e-12);
   CHECK(relative_difference(omega_of(mapped, "gwy"), omega_of(ref, "gwy")) < 1e-12);
   CHECK(relative_difference(omega_of(mapped, "gwy_reading2"), omega_of(ref, "gwy_reading2")) < 1e-12);

@@ -9,6 +9,7 @@
 #include "forms/geometry.hpp"
 #include "generate/reference_surfaces.hpp"
 #include "period/period_matrix.hpp"
+#include "period/error_estimate.hpp"
 #include "pipeline/precision_analysis.hpp"
 #include "solve/certify.hpp"
 #include "solve/exact.hpp"
@@ -104,11 +105,10 @@ LSurface l_shaped_surface() {
   return s;
 }
 
-RationalMatrix parse_rational_matrix(const JsonValue& rows) {
-  const auto& r = rows.as_array();
+RationalMatrix parse_rational_matrix(const std::vector<std::vector<std::string>>& r) {
   RationalMatrix m(static_cast<int>(r.size()), static_cast<int>(r.size()));
   for (int i = 0; i < m.rows; ++i)
-    for (int j = 0; j < m.cols; ++j) m(i, j) = parse_exact_rational(r[i].as_array()[j].as_string());
+    for (int j = 0; j < m.cols; ++j) m(i, j) = parse_exact_rational(r[i][j]);
   return m;
 }
 
@@ -181,16 +181,17 @@ TEST_CASE_TEMPLATE("jittered flat torus: tau = 1/2 + i to c u_T cond at every pr
 TEST_CASE("exact mode: flat tori give tau = 1/2 + i exactly") {
   for (Surface s : {flat_torus("1/2", "1", 3, 2), one_vertex_torus("1/2", "1")}) {
     std::vector<Rational> sq = exact_lengths_for(s, true);
-    JsonValue j = exact_period_fields(s.complex, sq, dual_cochains(s), 40);
-    const JsonValue& ex = j.at("exact");
-    CHECK(ex.at("W_equals_J").as_bool());
-    RationalMatrix H = parse_rational_matrix(ex.at("H"));
+    ExactPeriodResult j = exact_period_data(s.complex, sq, dual_cochains(s), 40);
+    const ExactPeriods& ex = j.exact;
+    CHECK(ex.W_equals_J);
+    RationalMatrix H = parse_rational_matrix(ex.H);
     REQUIRE(H.rows == 2);
     CHECK(H(0, 1) == H(1, 0));
     Rational x = -H(0, 1) / H(1, 1), y2 = (H(0, 0) * H(1, 1) - H(0, 1) * H(1, 0)) / (H(1, 1) * H(1, 1));
     // The closed form agrees with the text printed.
     ExactGenusOneTau tau = exact_genus_one_tau(H);
-    CHECK(ex.at("tau").at("text").as_string() == tau.text());
+    REQUIRE(ex.has_tau);
+    CHECK(ex.tau_text == tau.text());
     CHECK(tau.re == x);
     CHECK(tau.im_squared == y2);
     reduce_tau(x, y2);
@@ -201,8 +202,9 @@ TEST_CASE("exact mode: flat tori give tau = 1/2 + i exactly") {
     auto close = [](const std::string& a, const std::string& b) {
       return abs_s(Mpfr(parse_scalar<Mpfr>(a) - parse_scalar<Mpfr>(b))) <= Mpfr("1e-39");
     };
-    CHECK(close(j.at("period_matrix").at("re").as_array()[0].as_array()[0].as_string(), tau.re_decimal(40)));
-    CHECK(close(j.at("period_matrix").at("im").as_array()[0].as_array()[0].as_string(), tau.im_decimal(40)));
+    REQUIRE(j.methods.size() == 3);
+    CHECK(close(to_decimal(j.methods[0].re(0, 0), 40), tau.re_decimal(40)));
+    CHECK(close(to_decimal(j.methods[0].im(0, 0), 40), tau.im_decimal(40)));
     set_mpfr_precision_bits(128);
     MESSAGE("tau = " << tau.text());
   }
@@ -231,10 +233,11 @@ TEST_CASE("exact mode: genus-2 L surface of three unit squares has W = J and SPD
       asym = std::max(asym, Mpfr(abs_s(Mpfr(om.im(i, k) - om.im(k, i)))));
     }
   CHECK(asym < Mpfr("1e-55"));
-  // The JSON path gives the same Ω (40 digits) and names W = J.
-  JsonValue j = exact_period_fields(L.complex, L.sq_lengths, b.dual_cochains, 40);
-  CHECK(j.at("exact").at("W_equals_J").as_bool());
-  CHECK(j.at("period_matrix").at("im").as_array()[0].as_array()[0].as_string() == to_decimal(om.im(0, 0), 40));
+  // The pipeline's exact stage gives the same Ω (40 digits) and names W = J.
+  ExactPeriodResult j = exact_period_data(L.complex, L.sq_lengths, b.dual_cochains, 40);
+  CHECK(j.exact.W_equals_J);
+  REQUIRE(j.methods.size() == 3);
+  CHECK(to_decimal(j.methods[0].im(0, 0), 40) == to_decimal(om.im(0, 0), 40));
   MESSAGE("L surface: Omega = [[" << to_decimal(om.re(0, 0), 12) << " + i " << to_decimal(om.im(0, 0), 12) << ", "
                                   << to_decimal(om.re(0, 1), 12) << " + i " << to_decimal(om.im(0, 1), 12) << "], ...]");
   set_mpfr_precision_bits(128);
@@ -257,16 +260,17 @@ TEST_CASE("verify: double on a torus of revolution agrees with 106 bits to >= 13
   PeriodOptions po;
   po.keep_harmonic_forms = true;
   PeriodResult<double> r = compute_period_matrices<double>(s.complex, squared_lengths<double>(s), cochains, po);
-  JsonValue v = verify_fields<double>(s, nullptr, cochains, po, r);
-  MESSAGE(write_json(v, -1));
-  CHECK(std::stoi(v.at("bits").number_text()) >= 106);  // Boost rounds up to whole decimal digits
-  for (const auto& [name, d] : v.at("agreeing_digits").as_object())
-    if (d.as_string() != "all") CHECK_MESSAGE(std::stod(d.as_string()) >= 13, name);
+  Verification v = verify_periods<double>(s, nullptr, cochains, po, r);
+  CHECK(v.bits >= 106);  // Boost rounds up to whole decimal digits
+  REQUIRE(v.agreeing_digits.size() == 6);
+  for (const auto& [name, d] : v.agreeing_digits) CHECK_MESSAGE(d >= 13, name);
   // The a-posteriori estimate at double does not claim more than the verification shows.
   ErrorEstimate<double> e = estimate_period_error<double>(s.complex, squared_lengths<double>(s), cochains, po, r);
-  auto digits = [&](const char* key) {
-    const std::string& t = v.at("agreeing_digits").at(key).as_string();
-    return t == "all" ? 99.0 : std::stod(t);
+  auto digits = [&](const std::string& key) {
+    for (const auto& [name, d] : v.agreeing_digits)
+      if (name == key) return std::min(d, 99.0);
+    FAIL("no " << key);
+    return 0.0;
   };
   double actual = std::min(digits("energy_re"), digits("energy_im"));
   MESSAGE("double: estimated correct digits " << e.correct_digits << ", measured " << actual);
@@ -282,16 +286,14 @@ TEST_CASE("error estimate: 128-bit digits claimed are confirmed by 256 bits") {
   set_mpfr_precision_bits(128);
   PeriodResult<Mpfr> r128 = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains, po);
   ErrorEstimate<Mpfr> e = estimate_period_error<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains, po, r128);
-  JsonValue ej = error_estimate_fields<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains, po, r128);
   set_mpfr_precision_bits(256);
   PmMatrix<Mpfr> re128 = high(r128.method("energy").omega.re), im128 = high(r128.method("energy").omega.im);
   PeriodResult<Mpfr> r256 = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains);
   double actual = std::min(agreeing_digits(re128, r256.method("energy").omega.re),
                            agreeing_digits(im128, r256.method("energy").omega.im));
-  MESSAGE("128 bits: " << write_json(ej, -1) << "; measured agreement with 256 bits: " << actual);
+  MESSAGE("128 bits: estimated " << e.correct_digits << " digits; measured agreement with 256 bits: " << actual);
   CHECK(e.correct_digits <= actual + 1);
   CHECK(e.correct_digits >= 20);
-  CHECK(ej.at("correct_digits").number_text() == std::to_string(e.correct_digits));
   set_mpfr_precision_bits(128);
 }
 
@@ -352,12 +354,12 @@ TEST_CASE("certify: exact flat torus enclosure contains Im tau and is tight") {
 TEST_CASE("certify: torus of revolution enclosure contains the energy Y and the floating bounds") {
   Surface s = torus_of_revolution(2, 1, 12, 8);
   auto cochains = dual_cochains(s);
-  JsonValue j = certify_fields(s, nullptr, cochains, false, 128);
-  MESSAGE(write_json(j, -1));
+  Certificate j = certify_periods(s, nullptr, cochains, false, 128);
+  REQUIRE(j.im_diagonal.size() == 1);
   set_mpfr_precision_bits(128);
   PeriodResult<Mpfr> r = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains);
-  Mpfr lower = parse_scalar<Mpfr>(j.at("im_diagonal").as_array()[0].at("lower").as_string());
-  Mpfr upper = parse_scalar<Mpfr>(j.at("im_diagonal").as_array()[0].at("upper").as_string());
+  Mpfr lower = parse_scalar<Mpfr>(j.im_diagonal[0].first);
+  Mpfr upper = parse_scalar<Mpfr>(j.im_diagonal[0].second);
   const Mpfr& y = r.method("energy").omega.im(0, 0);
   CHECK(lower <= y);
   CHECK(y <= upper);

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/json.hpp"
+#include "json/json.hpp"
 #include "reduce/compare.hpp"
 #include "reduce/symplectic.hpp"
 #include "reduce/scalar_math.hpp"
@@ -23,9 +23,7 @@ inline bool have_reference() { return std::filesystem::exists(reference_json_pat
 /// The reference curves (name → (genus, matrix text)), read with our JSON parser.
 inline std::map<std::string, PeriodMatrixText> reference_matrices() {
   std::map<std::string, PeriodMatrixText> out;
-  JsonValue doc = read_json_file(reference_json_path());
-  for (const auto& [name, curve] : doc.at("curves").as_object())
-    out[name] = read_period_matrix_json(curve.at("riemann_matrix"));
+  for (const ReferenceCurve& c : read_reference_curves(reference_json_path())) out[c.name] = c.riemann_matrix;
   return out;
 }
 

@@ -58,16 +58,15 @@ TEST_CASE("j of the genus-1 reference curves equals the exact value (shared data
     return;
   }
   set_mpfr_precision_bits(160);
-  JsonValue doc = read_json_file(reference_json_path());
   int seen = 0;
-  for (const auto& [name, curve] : doc.at("curves").as_object()) {
-    if (curve.at("genus").number_text() != "1") continue;
+  for (const ReferenceCurve& curve : read_reference_curves(reference_json_path())) {
+    if (curve.genus != 1) continue;
     ++seen;
-    CAPTURE(name);
-    PeriodMatrixText t = read_period_matrix_json(curve.at("riemann_matrix"));
+    CAPTURE(curve.name);
+    const PeriodMatrixText& t = curve.riemann_matrix;
     ComplexMatrix<Mpfr> w = period_matrix_from_text<Mpfr>(t);
     auto j = j_invariant<Mpfr>(w.re(0, 0), w.im(0, 0));
-    Mpfr exact = parse_scalar<Mpfr>(curve.at("j_invariant_exact").as_string());
+    Mpfr exact = parse_scalar<Mpfr>(curve.j_invariant_exact);
     // 40-digit input: j is good to ~36 digits relative to max(1, |j|).
     CHECK(abs_s(j.re - exact) < Mpfr("1e-30") * (1 + abs_s(exact)));
     CHECK(abs_s(j.im) < Mpfr("1e-30") * (1 + abs_s(exact)));

@@ -1,4 +1,8 @@
-// periodmatrix: a small JSON value type with a strict parser and a deterministic writer.
+// periodmatrix CLI (legacy, `reference` only): the former hand-written JSON value type, kept for
+// apps/cmd_reference_table.cpp until it is ported to the JSON edge (lib/json). Not part of the
+// library; nothing under lib/ uses it.
+//
+// A small JSON value type with a strict parser and a deterministic writer.
 //
 // * Numbers are kept as their source text (validated against the RFC 8259 grammar), so
 //   high-precision decimal strings such as 40-digit period matrices survive a round trip; convert
@@ -88,5 +92,9 @@ JsonValue read_json_file(const std::string& path, const JsonLimits& limits = {})
 /// as [a, b, c] (matrices print one row per line); empty containers as [] / {}; no trailing
 /// newline.
 std::string write_json(const JsonValue& value, int indent = 2);
+
+/// The former reduce/compare reader: {"period_matrix": {re, im}} | {"components": [...]} | {re, im}.
+struct PeriodMatrixText;
+PeriodMatrixText read_period_matrix_json(const JsonValue& document, int component = 0);
 
 }  // namespace pm

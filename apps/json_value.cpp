@@ -1,4 +1,6 @@
-#include "core/json.hpp"
+#include "json_value.hpp"
+
+#include "reduce/compare.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -525,6 +527,78 @@ std::string write_json(const JsonValue& value, int indent) {
   std::string out;
   write_value(out, value, indent, 0);
   return out;
+}
+
+namespace {
+
+std::vector<std::vector<std::string>> read_square(const JsonValue& v, const std::string& path) {
+  if (!v.is_array()) throw Error(ErrorCode::bad_token, "expected an array of rows", path);
+  const auto& rows = v.as_array();
+  const std::size_t g = rows.size();
+  if (g == 0 || g > 64)
+    throw Error(ErrorCode::bad_token, "a period matrix must have 1..64 rows", path);
+  std::vector<std::vector<std::string>> out;
+  for (std::size_t i = 0; i < g; ++i) {
+    std::string rp = path + "[" + std::to_string(i) + "]";
+    if (!rows[i].is_array()) throw Error(ErrorCode::bad_token, "expected a row array", rp);
+    const auto& row = rows[i].as_array();
+    if (row.size() != g) throw Error(ErrorCode::bad_token, "the matrix is not square", rp);
+    std::vector<std::string> r;
+    for (std::size_t j = 0; j < g; ++j) {
+      std::string ep = rp + "[" + std::to_string(j) + "]";
+      if (row[j].is_string()) r.push_back(row[j].as_string());
+      else if (row[j].is_number()) r.push_back(row[j].number_text());
+      else throw Error(ErrorCode::bad_token, "expected a decimal string or number", ep);
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+PeriodMatrixText read_re_im(const JsonValue& pm, const std::string& path) {
+  if (!pm.is_object()) throw Error(ErrorCode::bad_token, "expected an object {re, im}", path);
+  const JsonValue* re = pm.find("re");
+  const JsonValue* im = pm.find("im");
+  if (!re || !im) throw Error(ErrorCode::bad_token, "missing \"re\" or \"im\"", path);
+  PeriodMatrixText t;
+  t.re = read_square(*re, path + ".re");
+  t.im = read_square(*im, path + ".im");
+  if (t.re.size() != t.im.size())
+    throw Error(ErrorCode::bad_token, "\"re\" and \"im\" have different sizes", path);
+  return t;
+}
+
+}  // namespace
+
+PeriodMatrixText read_period_matrix_json(const JsonValue& doc, int component) {
+  if (!doc.is_object()) throw Error(ErrorCode::bad_token, "expected a JSON object", "$");
+  if (const JsonValue* pm = doc.find("period_matrix")) {
+    if (component != 0)
+      throw Error(ErrorCode::usage, "the document holds a single period matrix",
+                  "component " + std::to_string(component));
+    return read_re_im(*pm, "$.period_matrix");
+  }
+  if (const JsonValue* comps = doc.find("components")) {
+    if (!comps->is_array())
+      throw Error(ErrorCode::bad_token, "\"components\" must be an array", "$.components");
+    const auto& list = comps->as_array();
+    if (component < 0 || static_cast<std::size_t>(component) >= list.size())
+      throw Error(ErrorCode::usage,
+                  "component out of range (the document has " + std::to_string(list.size()) + ")",
+                  "component " + std::to_string(component));
+    std::string path = "$.components[" + std::to_string(component) + "]";
+    const JsonValue* pm = list[component].find("period_matrix");
+    if (!pm) throw Error(ErrorCode::bad_token, "missing \"period_matrix\"", path);
+    return read_re_im(*pm, path + ".period_matrix");
+  }
+  if (doc.find("re") && doc.find("im")) {
+    if (component != 0)
+      throw Error(ErrorCode::usage, "the document holds a single period matrix",
+                  "component " + std::to_string(component));
+    return read_re_im(doc, "$");
+  }
+  throw Error(ErrorCode::bad_token,
+              "no \"period_matrix\", \"components\" or {\"re\", \"im\"} in the document", "$");
 }
 
 }  // namespace pm

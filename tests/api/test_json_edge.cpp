@@ -1,0 +1,92 @@
+// The JSON edge (lib/json): reading period matrices from documents without losing a digit, strict
+// parsing with positions, and the compare result as JSON (the CLI's `compare --json`).
+#include <doctest/doctest.h>
+
+#include <periodmatrix/periodmatrix.hpp>
+
+#include "reduce/symplectic.hpp"
+
+using namespace pm;
+
+namespace {
+/// The element of the Error thrown by reading `text`, or "" when it reads.
+std::string element_of(const std::string& text) {
+  try {
+    (void)read_period_matrix_json(text);
+  } catch (const Error& e) {
+    CHECK(e.code() == ErrorCode::bad_token);
+    return e.element();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("read_period_matrix_json: the three document forms; decimal text survives, bare numbers too") {
+  const std::string m = R"({"re": [["0.1234567890123456789012345678901234567891", 0.5], ["0.5", -5e-1]],
+                            "im": [[1.20000000000000000000000000000000000000001, "0.3"], ["0.3", 11]]})";
+  PeriodMatrixText a = read_period_matrix_json(m);
+  PeriodMatrixText b = read_period_matrix_json("{\"period_matrix\": " + m + "}");
+  const std::string cli = "{\"components\": [{\"genus\": 1}, {\"period_matrix\": " + m + "}]}";
+  PeriodMatrixText c = read_period_matrix_json(cli, 1);
+  CHECK(a.re[0][0] == "0.1234567890123456789012345678901234567891");
+  // Bare numbers keep their source text: no digit lost through a double.
+  CHECK(a.re[0][1] == "0.5");
+  CHECK(a.re[1][1] == "-5e-1");
+  CHECK(a.im[0][0] == "1.20000000000000000000000000000000000000001");
+  CHECK(a.im[1][1] == "11");
+  CHECK(a.re == b.re);
+  CHECK(a.im == c.im);
+  CHECK_THROWS_AS(read_period_matrix_json(cli, 0), Error);  // component 0 has no matrix
+  CHECK_THROWS_AS(read_period_matrix_json(cli, 2), Error);
+  CHECK(element_of(R"({"re": [["1", "2"]], "im": [["1", "2"]]})") == "$.re[0]");
+  CHECK(element_of(R"({"re": [["1"]], "im": [["1", "0"], ["0", "1"]]})") == "$");
+  CHECK(element_of(R"({"period_matrix": {"re": [[true]], "im": [["1"]]}})") == "$.period_matrix.re[0][0]");
+  CHECK(element_of(R"({"nothing": 1})") == "$");
+}
+
+TEST_CASE("strict JSON: malformed input is bad_token at its line and column") {
+  CHECK(element_of("{\"re\": [[\"1\"]],\n \"im\": [[\"1\"]],}") == "line 2 col 15");
+  CHECK(element_of("{\"re\": [[01]], \"im\": [[\"1\"]]}").rfind("line 1 col", 0) == 0);  // leading zero
+  CHECK(element_of("{\"re\": [[\"1\"]], \"im\": [[NaN]]}").rfind("line 1 col", 0) == 0);
+  CHECK(element_of("{\"re\": [[\"1\"]], \"im\": [[\"1\"]]} x").rfind("line 1 col", 0) == 0);
+  CHECK(element_of("{\"re\": [[\"1\"]], \"re\": [[\"2\"]], \"im\": [[\"1\"]]}").rfind("line 1", 0) == 0);  // duplicate
+  CHECK(element_of(std::string(300, '[') + std::string(300, ']')).rfind("line 1", 0) == 0);  // too deep
+  JsonLimits small;
+  small.max_bytes = 10;
+  CHECK_THROWS_AS(read_period_matrix_json(R"({"re": [["1"]], "im": [["1"]]})", 0, small), Error);
+}
+
+TEST_CASE("compare end to end, and the result as JSON") {
+  // τ = i and its image −1/(i + 1) = (−1 + i)/2 under a shift and an inversion.
+  PeriodMatrixText a = read_period_matrix_json(R"({"period_matrix": {"re": [["0"]], "im": [["1"]]}})");
+  PeriodMatrixText b = read_period_matrix_json(R"({"period_matrix": {"re": [["-0.5"]], "im": [["0.5"]]}})");
+  CompareResult<double> r = compare_period_matrix_text<double>(a, b, "1e-10");
+  CHECK(r.equivalent);
+  CHECK_FALSE(r.mirror);
+  CHECK(r.distance < 1e-13);
+  REQUIRE(r.has_j);
+  CHECK(r.j1.re == doctest::Approx(1728).epsilon(1e-12));
+  // The transform maps Ω1 to Ω2, and the JSON prints it.
+  REQUIRE(r.transform.rows() == 2);
+  CHECK(is_symplectic(r.transform));
+  const std::string j = to_json(r);
+  CHECK(j.find("\"equivalent\": true") != std::string::npos);
+  CHECK(j.find("\"transform\": [\n    [" + std::to_string(r.transform(0, 0)) + ", ") != std::string::npos);
+  CHECK(j.find("\"scalar\": \"double\"") != std::string::npos);
+  // The same at MPFR; the caller's default precision is unchanged afterwards.
+  set_mpfr_precision_bits(128);
+  const int before = mpfr_precision_bits();
+  {
+    MpfrPrecisionGuard guard(256);
+    CompareResult<Mpfr> hp = compare_period_matrix_text<Mpfr>(a, b, "1e-30");
+    CHECK(hp.equivalent);
+    CHECK(hp.distance < Mpfr("1e-70"));
+    CHECK(to_json(hp).find("\"precision_bits\": " + std::to_string(mpfr_precision_bits())) != std::string::npos);
+  }
+  CHECK(mpfr_precision_bits() == before);
+  // Different surfaces: not equivalent, distance reported as a lower bound.
+  PeriodMatrixText c = read_period_matrix_json(R"({"period_matrix": {"re": [["0"]], "im": [["2"]]}})");
+  CompareResult<Float128> no = compare_period_matrix_text<Float128>(a, c, "1e-10");
+  CHECK_FALSE(no.equivalent);
+  CHECK(no.distance_is_lower_bound);
+}
