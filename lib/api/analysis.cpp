@@ -355,7 +355,7 @@ void put_periods(MethodPeriods& mp, const PeriodMatrix<T>& o, int bits, int digi
   mp.decimal.re = decimal_table<T>(o.re, digits);
   mp.decimal.im = decimal_table<T>(o.im, digits);
   MpfrPrecisionGuard guard(bits);
-  mp.working.bits = mpfr_precision_bits();
+  mp.working.bits = bits;  // the conversion is exact: the guard's bits are >= bits
   mp.working.re = exact_mpfr_matrix<T>(o.re);
   mp.working.im = exact_mpfr_matrix<T>(o.im);
 }

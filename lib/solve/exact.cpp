@@ -165,12 +165,11 @@ std::vector<Rational> exact_cotan_weights(const Surface& surface, bool exact_inp
   try {
     return exact_cotan_weights(surface.complex, sq);
   } catch (const Error& e) {
-    const std::string prefix = "face ";
-    if (e.element().rfind(prefix, 0) != 0 ||
+    const ErrorElement& face = e.element();
+    if (face.kind != "face" || face.indices.size() != 1 ||
         surface.input_face.size() != static_cast<std::size_t>(surface.complex.num_faces()))
       throw;
-    int f = std::stoi(e.element().substr(prefix.size()));
-    throw Error(e.code(), e.what(), prefix + std::to_string(surface.input_face[f]));
+    throw Error(e.code(), e.message(), face.with_indices({surface.input_face[face.indices[0]]}));
   }
 }
 

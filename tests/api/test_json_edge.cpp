@@ -45,7 +45,7 @@ TEST_CASE("read_period_matrix_json: the three document forms; decimal text survi
 }
 
 TEST_CASE("strict JSON: malformed input is bad_token at its line and column") {
-  CHECK(element_of("{\"re\": [[\"1\"]],\n \"im\": [[\"1\"]],}") == "line 2 col 15");
+  CHECK(element_of("{\"re\": [[\"1\"]],\n \"im\": [[\"1\"]],}") == "line 2 col 16");
   CHECK(element_of("{\"re\": [[01]], \"im\": [[\"1\"]]}").rfind("line 1 col", 0) == 0);  // leading zero
   CHECK(element_of("{\"re\": [[\"1\"]], \"im\": [[NaN]]}").rfind("line 1 col", 0) == 0);
   CHECK(element_of("{\"re\": [[\"1\"]], \"im\": [[\"1\"]]} x").rfind("line 1 col", 0) == 0);
