@@ -430,6 +430,10 @@ void numeric_stages(const Surface& input, const DoubledSurface* d, const Symplec
   const Complex& complex = d ? d->surface.complex : input.complex;
   PeriodOptions po;
   po.harmonic.solver = options.solver;
+  if (options.threads != 0) po.harmonic.solver.threads = options.threads;
+  po.harmonic.solver.deterministic = po.harmonic.solver.deterministic || options.deterministic;
+  a.threads = resolved_threads(po.harmonic.solver);
+  a.blas_threads = resolved_blas_threads(po.harmonic.solver);
   po.intrinsic_delaunay = options.intrinsic_delaunay;
   po.keep_harmonic_forms = options.keep_forms || options.error_estimate;
   auto t0 = Clock::now();

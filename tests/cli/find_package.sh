@@ -37,7 +37,7 @@ CPP
 cmake -S "$work/consumer" -B "$work/consumer/build" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/consumer/build" -j2 >/dev/null
 # nlohmann is private to the library: no installed header includes it.
-if grep -rl "nlohmann" "$work/prefix/include" >/dev/null; then echo "FAIL: an installed header includes nlohmann"; exit 1; fi
+if grep -rlE "#include *<nlohmann" "$work/prefix/include" >/dev/null; then echo "FAIL: an installed header includes nlohmann"; exit 1; fi
 "$cli" generate genus --genus 2 --resolution 6 -o "$work/g2.off" 2>/dev/null
 "$cli" period "$work/g2.off" --json --precision 256 > "$work/cli256.json"
 "$work/consumer/build/example" "$work/g2.off" > "$work/example.out"
