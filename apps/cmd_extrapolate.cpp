@@ -22,7 +22,8 @@ PeriodMatrixText level_period_matrix(const Surface& surface, const std::string& 
   AnalysisOptions options;
   options.precision = parse_precision(precision);
   options.error_estimate = false;
-  const DecimalMatrix& d = analyze(surface, options).omega_decimal();
+  const Analysis analysis = analyze(surface, options);
+  const DecimalMatrix& d = analysis.omega_decimal();
   PeriodMatrixText t;
   t.re = d.re;
   t.im = d.im;

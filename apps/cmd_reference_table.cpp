@@ -161,7 +161,8 @@ PeriodMatrixText omega_text(const Surface& s, const std::string& precision) {
   AnalysisOptions o;
   o.precision = parse_precision(precision);
   o.error_estimate = false;
-  const DecimalMatrix& d = analyze(s, o).omega_decimal();
+  const Analysis analysis = analyze(s, o);
+  const DecimalMatrix& d = analysis.omega_decimal();
   PeriodMatrixText t;
   t.re = d.re;
   t.im = d.im;

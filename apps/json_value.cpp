@@ -82,7 +82,7 @@ void append_utf8(std::string& out, unsigned cp) {
 
 class Parser {
  public:
-  Parser(const std::string& text, const JsonLimits& limits) : s_(text), limits_(limits) {}
+  Parser(const std::string& text, const LegacyJsonLimits& limits) : s_(text), limits_(limits) {}
 
   JsonValue parse_document() {
     if (s_.size() > limits_.max_bytes)
@@ -100,7 +100,7 @@ class Parser {
 
  private:
   const std::string& s_;
-  JsonLimits limits_;
+  LegacyJsonLimits limits_;
   std::size_t pos_ = 0;
 
   std::string where(std::size_t at) const {
@@ -489,11 +489,11 @@ bool JsonValue::operator==(const JsonValue& o) const {
   return false;
 }
 
-JsonValue parse_json(const std::string& text, const JsonLimits& limits) {
+JsonValue parse_json(const std::string& text, const LegacyJsonLimits& limits) {
   return Parser(text, limits).parse_document();
 }
 
-JsonValue read_json_file(const std::string& path, const JsonLimits& limits) {
+JsonValue read_json_file(const std::string& path, const LegacyJsonLimits& limits) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorCode::io, "cannot open the JSON file", path);
   in.seekg(0, std::ios::end);

@@ -12,7 +12,7 @@
 //   zeros, no control characters in strings, valid \u escapes (surrogate pairs joined) and
 //   nothing but whitespace after the value. Every failure throws Error(bad_token, what, "line L
 //   col C") with 1-based line and column (columns count bytes).
-// * Limits: nesting depth and input size are bounded (JsonLimits); nothing is allocated in
+// * Limits: nesting depth and input size are bounded (LegacyJsonLimits); nothing is allocated in
 //   proportion to a count read from the input — containers grow only as elements are parsed.
 #pragma once
 #include <cstddef>
@@ -74,16 +74,16 @@ class JsonValue {
   Object object_;
 };
 
-struct JsonLimits {
+struct LegacyJsonLimits {
   int max_depth = 256;                        ///< arrays/objects nested deeper are rejected
   std::size_t max_bytes = std::size_t(1) << 28;  ///< 256 MiB of input at most
 };
 
 /// Parses one JSON document. Throws Error(bad_token, message, "line L col C").
-JsonValue parse_json(const std::string& text, const JsonLimits& limits = {});
+JsonValue parse_json(const std::string& text, const LegacyJsonLimits& limits = {});
 
 /// Reads and parses a file; Error(io) when it cannot be read.
-JsonValue read_json_file(const std::string& path, const JsonLimits& limits = {});
+JsonValue read_json_file(const std::string& path, const LegacyJsonLimits& limits = {});
 
 /// Serialises deterministically (members in stored order, strings escaped minimally: ", \\,
 /// control characters as \n \t ... or \u00XX; other UTF-8 passed through).
