@@ -255,6 +255,7 @@ def identify(results, out=None, *, tol=1e-3):
             continue
         seen.add(key)
         entries.append((key, g, pm["re"], pm["im"]))
+    entries.sort(key=lambda e: (str(e[0][0]), e[0][1]))  # deterministic whatever the completion order
     ident = Identification()
     ident.labels = [f"{k[0]}#{k[1]}" for k, _, _, _ in entries]
     for (k, g, _, _), label in zip(entries, ident.labels):

@@ -92,10 +92,10 @@ def test_cli_batch_on_a_local_cluster_and_identify(collection, tmp_path):
     rows = list(csv.DictReader(open(csv_path)))
     genus1 = 7
     assert len(rows) == genus1 * (genus1 - 1) // 2  # the genus-2 result has no partner
-    eq = {(r["input_a"], r["input_b"]) for r in rows if r["equivalent"] == "True"}
-    assert (paths[0], paths[1]) in eq
-    assert (paths[5], paths[6]) not in eq  # different resolutions differ by more than 1e-9
-    assert len([e for e in eq if e[0] in paths[:5] and e[1] in paths[:5]]) == 1
+    eq = {frozenset((r["input_a"], r["input_b"])) for r in rows if r["equivalent"] == "True"}
+    assert frozenset((paths[0], paths[1])) in eq
+    assert frozenset((paths[5], paths[6])) not in eq  # different resolutions differ by more than 1e-9
+    assert len([e for e in eq if e <= set(paths[:5])]) == 1
     ident = periodmatrix.identify(out, tol=1e-9)
     labels, D = ident.distances[1]
     i, j = labels.index(paths[0] + "#0"), labels.index(paths[1] + "#0")
