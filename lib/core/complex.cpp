@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/halfedge_order.hpp"
+#include "core/union_find.hpp"
 
 namespace pm {
 
@@ -208,16 +209,9 @@ Surface restrict_to_faces(const Surface& s, const std::vector<int>& faces) {
 }
 
 std::vector<std::vector<int>> connected_components(const Complex& c) {
-  std::vector<int> parent(c.num_vertices);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (int h = 0; h < c.num_halfedges(); ++h) {
-    int a = find(c.tail(h)), b = find(c.head(h));
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
+  UnionFind sets(c.num_vertices);
+  auto find = [&](int x) { return sets.find(x); };
+  for (int h = 0; h < c.num_halfedges(); ++h) sets.unite(c.tail(h), c.head(h));
   std::vector<int> comp_of_root(c.num_vertices, -1);
   std::vector<std::vector<int>> comps;
   for (int f = 0; f < c.num_faces(); ++f) {

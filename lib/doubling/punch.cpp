@@ -10,24 +10,11 @@
 
 #include "core/error.hpp"
 #include "doubling/doubling.hpp"
+#include "core/union_find.hpp"
 
 namespace pm {
 
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 double distance(const std::array<double, 3>& p, const std::array<double, 3>& q) {
   double s = 0;

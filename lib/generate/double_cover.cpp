@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/union_find.hpp"
 
 namespace pm::generate_detail {
 
@@ -25,16 +26,9 @@ Surface double_cover(const Complex& base, const std::vector<char>& slit, const s
       c.he_twin[s * 3 * F + h] = sheet * 3 * F + t;
     }
   // Vertices: corners (tails) identified across twins, tail(H) ~ tail(next(twin H)).
-  std::vector<int> parent(H);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (int g = 0; g < H; ++g) {
-    int a = find(g), b = find(Complex::next(c.he_twin[g]));
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
+  UnionFind corners(H);
+  auto find = [&](int x) { return corners.find(x); };
+  for (int g = 0; g < H; ++g) corners.unite(g, Complex::next(c.he_twin[g]));
   std::vector<int> vertex_of_root(H, -1);
   c.he_vertex.resize(H);
   int vertices = 0;

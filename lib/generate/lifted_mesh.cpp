@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/union_find.hpp"
 
 namespace pm::generate_detail {
 
@@ -66,16 +67,9 @@ QuotientSurface glue_lifted_mesh(const LiftedMesh& lift) {
   for (int h = 0; h < H; ++h) c.he_twin[h] = find_halfedge(lifted_head(h), lifted_tail(h));
 
   // Pairings, and the vertex classes they generate (union-find, smaller index as root).
-  std::vector<int> parent(LV);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  auto unite = [&](int x, int y) {
-    x = find(x), y = find(y);
-    if (x != y) parent[std::max(x, y)] = std::min(x, y);
-  };
+  UnionFind classes(LV);
+  auto find = [&](int x) { return classes.find(x); };
+  auto unite = [&](int x, int y) { classes.unite(x, y); };
   for (const auto& pair : lift.gluing) {
     int a = pair[0][0], b = pair[0][1], cc = pair[1][0], d = pair[1][1];
     int h = find_halfedge(a, b), g = find_halfedge(cc, d);

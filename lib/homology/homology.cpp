@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/union_find.hpp"
 
 namespace pm {
 
@@ -50,20 +51,10 @@ SparseIntMatrix boundary_matrix_2(const Complex& c) { return boundary_matrix_2(c
 
 int count_components_of_1_skeleton(const Complex& c) {
   // Union-find with path halving; the root of a merged pair is the smaller index (deterministic).
-  std::vector<int> parent(c.num_vertices);
-  for (int v = 0; v < c.num_vertices; ++v) parent[v] = v;
-  auto root = [&](int v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
+  UnionFind sets(c.num_vertices);
   int components = c.num_vertices;
-  for (int e = 0; e < c.num_edges(); ++e) {
-    int a = root(c.edge_tail(e)), b = root(c.edge_head(e));
-    if (a == b) continue;
-    if (a > b) std::swap(a, b);
-    parent[b] = a;
-    --components;
-  }
+  for (int e = 0; e < c.num_edges(); ++e)
+    if (sets.unite(c.edge_tail(e), c.edge_head(e))) --components;
   return components;
 }
 

@@ -1,4 +1,5 @@
 #include "mesh/surface_checks.hpp"
+#include "core/union_find.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -14,16 +15,9 @@ void Problems::end_stage() {
 
 std::vector<int> vertices_with_several_fans(const Complex& c, const std::vector<char>& parallel) {
   const int H = c.num_halfedges();
-  std::vector<int> parent(H);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  auto unite = [&](int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  };
+  UnionFind sets(H);
+  auto find = [&](int x) { return sets.find(x); };
+  auto unite = [&](int a, int b) { sets.unite(a, b); };
   for (int h = 0; h < H; ++h) {
     const int t = c.he_twin[h];
     if (t < h) continue;  // each pair once (and skips boundary, t = -1)

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/union_find.hpp"
 
 namespace pm {
 
@@ -185,19 +186,11 @@ GeneratorSystem greedy_generators(const Complex& c, const std::vector<double>& l
   std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
     return a.first != b.first ? a.first > b.first : a.second < b.second;
   });
-  std::vector<int> parent(c.num_faces());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  UnionFind faces(c.num_faces());
   std::vector<char> is_cotree(E, 0);
   for (auto [weight, e] : candidates) {
     int h = c.edge_halfedge[e];
-    int a = find(Complex::face(h)), b = find(Complex::face(c.he_twin[h]));
-    if (a == b) continue;
-    parent[std::max(a, b)] = std::min(a, b);
-    is_cotree[e] = 1;
+    if (faces.unite(Complex::face(h), Complex::face(c.he_twin[h]))) is_cotree[e] = 1;
   }
   order_cotree(c, is_cotree, t);
   return build_system(c, t, with_duals);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/union_find.hpp"
 
 namespace pm {
 
@@ -198,20 +199,10 @@ void require_closed_orientable_connected(const Complex& c, const char* what) {
   for (int v : c.he_vertex) used[v] = 1;
   for (int v = 0; v < c.num_vertices; ++v)
     if (!used[v]) throw Error(ErrorCode::usage, std::string(what) + ": isolated vertex", ErrorElement::vertex(v));
-  std::vector<int> parent(c.num_vertices);
-  for (int v = 0; v < c.num_vertices; ++v) parent[v] = v;
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  UnionFind sets(c.num_vertices);
   int components = c.num_vertices;
-  for (int h = 0; h < c.num_halfedges(); ++h) {
-    int a = find(c.tail(h)), b = find(c.head(h));
-    if (a != b) {
-      parent[std::max(a, b)] = std::min(a, b);
-      --components;
-    }
-  }
+  for (int h = 0; h < c.num_halfedges(); ++h)
+    if (sets.unite(c.tail(h), c.head(h))) --components;
   if (components != 1)
     throw Error(ErrorCode::usage, std::string(what) + ": the surface is not connected (one component expected)");
 }

@@ -19,6 +19,7 @@
 #include "pipeline/real_basis.hpp"
 #include "reduce/compare.hpp"
 #include "topology/symplectic.hpp"
+#include "../test_support.hpp"
 
 namespace {
 
@@ -56,7 +57,6 @@ double max_abs(const PmMatrix<double>& m) { return m.size() ? m.cwiseAbs().maxCo
 
 ComplexMatrix<double> as_complex(const PeriodMatrix<double>& o) { return {o.re, o.im}; }
 
-bool shared_available() { return std::filesystem::exists(PM_SHARED_DIR); }
 
 ComplexMatrix<double> reference_matrix(const std::string& name) {
   for (const ReferenceCurve& c : read_reference_curves(std::string(PM_SHARED_DIR) + "/reference/riemann_matrices.json"))
@@ -225,12 +225,8 @@ TEST_CASE("involution-adapted basis agrees with the genus-0 adapted basis: K = 0
 }
 
 TEST_CASE("lion statue (genus 3, one boundary loop): double genus 6, Re Omega = K/2, rank_F2 K = 6" *
-          doctest::test_suite("slow")) {
+          doctest::test_suite("slow") * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/lionstatue.obj"))) {
   const std::string path = std::string(PM_SHARED_DIR) + "/meshes/lionstatue.obj";
-  if (!std::filesystem::exists(path)) {
-    MESSAGE("skipped: " << path << " not found");
-    return;
-  }
   auto t0 = std::chrono::steady_clock::now();
   std::vector<Surface> parts = load_surfaces(path);
   REQUIRE(parts.size() == 1);
@@ -261,12 +257,8 @@ TEST_CASE("lion statue (genus 3, one boundary loop): double genus 6, Re Omega = 
 // ---- 1(d) the Stanford bunny: 5 holes, genus-4 double ------------------------------------------
 
 TEST_CASE("stanford bunny (genus 0, 5 holes): genus-4 double, Re Omega = 0, Im positive definite" *
-          doctest::test_suite("slow")) {
+          doctest::test_suite("slow") * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/stanford-bunny.obj"))) {
   const std::string path = std::string(PM_SHARED_DIR) + "/meshes/stanford-bunny.obj";
-  if (!std::filesystem::exists(path)) {
-    MESSAGE("skipped: " << path << " not found");
-    return;
-  }
   std::vector<Surface> parts = load_surfaces(path);
   REQUIRE(parts.size() == 1);
   PeriodResult<double> r = periods_of_double_genus0(parts[0]);
@@ -279,11 +271,7 @@ TEST_CASE("stanford bunny (genus 0, 5 holes): genus-4 double, Re Omega = 0, Im p
 
 // ---- 2. reference surfaces through compare -----------------------------------------------------
 
-TEST_CASE("regular octagon -> Bolza curve (g2_bolza): exact to rounding at every refinement and grading") {
-  if (!shared_available()) {
-    MESSAGE("skipped: " << PM_SHARED_DIR << " not found");
-    return;
-  }
+TEST_CASE("regular octagon -> Bolza curve (g2_bolza): exact to rounding at every refinement and grading" * doctest::skip(pm::test::absent(PM_SHARED_DIR))) {
   ComplexMatrix<double> bolza = reference_matrix("g2_bolza");
   // The triangulations are invariant under the rotation by pi/4, whose only fixed point in Siegel
   // space is the Bolza matrix: the discrete Omega equals it exactly (proofs/real-curves.md,
@@ -296,11 +284,7 @@ TEST_CASE("regular octagon -> Bolza curve (g2_bolza): exact to rounding at every
     }
 }
 
-TEST_CASE("hyperelliptic covers: y^2 = x^6 - 1 and the Bolza curve (branch points moved off infinity)") {
-  if (!shared_available()) {
-    MESSAGE("skipped: " << PM_SHARED_DIR << " not found");
-    return;
-  }
+TEST_CASE("hyperelliptic covers: y^2 = x^6 - 1 and the Bolza curve (branch points moved off infinity)" * doctest::skip(pm::test::absent(PM_SHARED_DIR))) {
   for (auto [name, points] : {std::pair{std::string("g2_x6_minus_1"), sixth_roots()},
                               std::pair{std::string("g2_bolza"), bolza_branch_points()}}) {
     ComplexMatrix<double> ref = reference_matrix(name);
@@ -311,11 +295,7 @@ TEST_CASE("hyperelliptic covers: y^2 = x^6 - 1 and the Bolza curve (branch point
   }
 }
 
-TEST_CASE("genus-1 hyperelliptic cover y^2 = x^4 - 1 is y^2 = x^3 - x (j = 1728), through j") {
-  if (!shared_available()) {
-    MESSAGE("skipped: " << PM_SHARED_DIR << " not found");
-    return;
-  }
+TEST_CASE("genus-1 hyperelliptic cover y^2 = x^4 - 1 is y^2 = x^3 - x (j = 1728), through j" * doctest::skip(pm::test::absent(PM_SHARED_DIR))) {
   ComplexMatrix<double> ref = reference_matrix("g1_x3_minus_x");
   std::vector<std::complex<double>> pts{{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   std::vector<double> jd;

@@ -2,13 +2,14 @@
 // as in the manifest, canonical basis (intersection matrix J, 2g closed cycles), energy Ω
 // symmetric (relative defect < 1e-10, checked on the printed matrix) with positive definite Im
 // (λ_min > 0 and a Cholesky factorisation), the gwy symmetry defect reported and finite, and the
-// energy Ω reported by the pipeline equal to the methods.energy one. Skips with a message when
-// /work/shared is absent.
+// energy Ω reported by the pipeline equal to the methods.energy one. Each TEST_CASE is decorated
+// with doctest::skip(pm::test::absent(...)), so a missing mesh is a doctest skip.
 #pragma once
 #include <cmath>
 #include <string>
 
 #include "integration_util.hpp"
+#include "../test_support.hpp"
 
 namespace integration {
 
@@ -19,10 +20,6 @@ struct RealMesh {
 
 inline void check_real_mesh(const RealMesh& m) {
   const std::string path = std::string(PM_SHARED_DIR) + "/meshes/" + m.file;
-  if (!std::filesystem::exists(path)) {
-    MESSAGE("skipped: " << path << " absent");
-    return;
-  }
   const std::string name = m.file;
   CAPTURE(name);
   auto t0 = std::chrono::steady_clock::now();

@@ -6,22 +6,22 @@
 
 using namespace integration;
 
-TEST_CASE("real mesh eight.off: genus 2, J, energy Omega symmetric with Im > 0, gwy defect reported") {
+TEST_CASE("real mesh eight.off: genus 2, J, energy Omega symmetric with Im > 0, gwy defect reported" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/eight.off"))) {
   check_real_mesh({"eight.off", 2});
 }
 
-TEST_CASE("real mesh elephant.off: genus 3, J, energy Omega symmetric with Im > 0, gwy defect reported") {
+TEST_CASE("real mesh elephant.off: genus 3, J, energy Omega symmetric with Im > 0, gwy defect reported" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/elephant.off"))) {
   check_real_mesh({"elephant.off", 3});
 }
 
-TEST_CASE("real mesh rocker-arm.obj: genus 1, J, energy Omega symmetric with Im > 0, gwy defect reported") {
+TEST_CASE("real mesh rocker-arm.obj: genus 1, J, energy Omega symmetric with Im > 0, gwy defect reported" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/rocker-arm.obj"))) {
   check_real_mesh({"rocker-arm.obj", 1});
 }
 
-TEST_CASE("real mesh fertility.off: genus 4, J, energy Omega symmetric with Im > 0, gwy defect reported") {
+TEST_CASE("real mesh fertility.off: genus 4, J, energy Omega symmetric with Im > 0, gwy defect reported" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/fertility.off"))) {
   check_real_mesh({"fertility.off", 4});
 }
 
-TEST_CASE("real mesh boot.obj: genus 12, J, energy Omega symmetric with Im > 0, gwy defect reported") {
+TEST_CASE("real mesh boot.obj: genus 12, J, energy Omega symmetric with Im > 0, gwy defect reported" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/boot.obj"))) {
   check_real_mesh({"boot.obj", 12});
 }

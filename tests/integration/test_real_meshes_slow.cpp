@@ -10,19 +10,19 @@
 using namespace integration;
 
 TEST_SUITE("slow") {
-  TEST_CASE("real mesh kitten.nv40k.off: genus 1, J, energy Omega symmetric with Im > 0, gwy defect reported") {
+  TEST_CASE("real mesh kitten.nv40k.off: genus 1, J, energy Omega symmetric with Im > 0, gwy defect reported" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/kitten.nv40k.off"))) {
     check_real_mesh({"kitten.nv40k.off", 1});
   }
 
-  TEST_CASE("real mesh botijo.off: genus 5, J, energy Omega symmetric with Im > 0, gwy defect reported") {
+  TEST_CASE("real mesh botijo.off: genus 5, J, energy Omega symmetric with Im > 0, gwy defect reported" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/botijo.off"))) {
     check_real_mesh({"botijo.off", 5});
   }
 
-  TEST_CASE("real mesh skull.obj: genus 2, J, energy Omega symmetric with Im > 0, gwy defect reported") {
+  TEST_CASE("real mesh skull.obj: genus 2, J, energy Omega symmetric with Im > 0, gwy defect reported" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/skull.obj"))) {
     check_real_mesh({"skull.obj", 2});
   }
 
-  TEST_CASE("real mesh seahorse2_100K.off: genus 8, J, energy Omega symmetric with Im > 0, gwy defect reported") {
+  TEST_CASE("real mesh seahorse2_100K.off: genus 8, J, energy Omega symmetric with Im > 0, gwy defect reported" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/seahorse2_100K.off"))) {
     check_real_mesh({"seahorse2_100K.off", 8});
   }
 

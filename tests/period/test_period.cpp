@@ -145,7 +145,23 @@ TEST_CASE("covariance: energy Ω(M⁻ᵀHM⁻¹) = M·Ω(H) for random Sp(2g,Z) 
       // The diagnostic over the fixed test set is rounding-sized for energy.
       auto res = evaluate_method<double>("energy", H, standard_symplectic<double>(g));
       CHECK(res.diagnostics.covariance_defect < 1e-10);
-      CHECK(res.diagnostics.energy_identity_defect >= 0);
+      // energy_identity_defect = max_j |x_jᵀ H x_j − Y_jj| / Y_jj, x_j = (e_j, X e_j). Since
+      // x_jᵀ Q(Ω) x_j = Y_jj exactly, it equals max_j |x_jᵀ (H − Qn) x_j| / Y_jj: computed here
+      // that second way. It vanishes for a symplectic H (H = Qn) and not for this random H.
+      Eigen::MatrixXd D = H - symplectic_gram<double>(H);
+      double expected = 0;
+      for (int j = 0; j < g; ++j) {
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * g);
+        x(j) = 1;
+        x.tail(g) = res.omega.re.col(j);
+        expected = std::max(expected, std::abs(x.dot(D * x)) / res.omega.im(j, j));
+      }
+      CHECK(expected > 1e-6);
+      CHECK(std::abs(res.diagnostics.energy_identity_defect - expected) < 1e-10 * (1 + expected));
+      PeriodMatrix<double> w = random_siegel(g, rng);
+      Eigen::MatrixXd Qw = gram_of_period_matrix<double>(w);
+      auto sym = evaluate_method<double>("energy", Qw, standard_symplectic<double>(g));
+      CHECK(sym.diagnostics.energy_identity_defect < 1e-11 * max_abs<double>(Qw));
     }
   }
 }

@@ -10,7 +10,11 @@ using namespace pm;
 // Jacobi must converge at every precision, also for clustered eigenvalues (a 2g×2g Gram matrix of
 // a genus-3 surface at 256 bits once failed to meet a stopping rule of exactly u·|A|).
 TEST_CASE_TEMPLATE("symmetric_eigen: A V = V diag(values), V orthogonal", T, double, long double, Float128, Mpfr) {
-  set_mpfr_precision_bits(256);
+  struct RestorePrecision {  // the caller's MPFR precision is restored however the test ends
+    int saved = mpfr_precision_bits();
+    ~RestorePrecision() { set_mpfr_precision_bits(saved); }
+  } restore;
+  if constexpr (std::is_same_v<T, Mpfr>) set_mpfr_precision_bits(256);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> d(-1, 1);
   using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;

@@ -10,6 +10,7 @@
 #include "generate/reference_surfaces.hpp"
 #include "mesh/load.hpp"
 #include "pipeline/parameterize.hpp"
+#include "../test_support.hpp"
 
 using namespace pm;
 
@@ -144,12 +145,8 @@ TEST_CASE("holomorphic_basis: a-periods are the identity and b-periods the metho
   }
 }
 
-TEST_CASE("punched and doubled real scan: closed forms, all but few faces positive") {
+TEST_CASE("punched and doubled real scan: closed forms, all but few faces positive" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes/elephant.off"))) {
   const std::string path = std::string(PM_SHARED_DIR) + "/meshes/elephant.off";
-  if (!std::filesystem::exists(path)) {
-    MESSAGE("skipped: " << path << " not found");
-    return;
-  }
   Surface s = load_surfaces(path).at(0);
   Surface punched = punch_holes(s, {0}, 0.02, true);
   SurfaceParameterization<double> p = parameterize_surface<double>(punched);

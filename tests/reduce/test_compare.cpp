@@ -66,11 +66,7 @@ TEST_CASE("equivalent: random Sp(2g,Z) images of exact matrices (double)") {
     }
 }
 
-TEST_CASE("reference curves: transformed copies are equivalent, different curves are not") {
-  if (!have_reference()) {
-    MESSAGE("skipped: " << reference_json_path() << " not found");
-    return;
-  }
+TEST_CASE("reference curves: transformed copies are equivalent, different curves are not" * doctest::skip(!have_reference())) {
   auto refs = reference_matrices();
   std::vector<std::string> names;
   for (const auto& [name, text] : refs) names.push_back(name);

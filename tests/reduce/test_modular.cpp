@@ -52,11 +52,7 @@ TEST_CASE("j is SL(2,Z)-invariant and the two formulas agree") {
   CHECK_THROWS_AS(j_invariant<double>(0.0, -1.0), Error);
 }
 
-TEST_CASE("j of the genus-1 reference curves equals the exact value (shared data)") {
-  if (!have_reference()) {
-    MESSAGE("skipped: " << reference_json_path() << " not found");
-    return;
-  }
+TEST_CASE("j of the genus-1 reference curves equals the exact value (shared data)" * doctest::skip(!have_reference())) {
   set_mpfr_precision_bits(160);
   int seen = 0;
   for (const ReferenceCurve& curve : read_reference_curves(reference_json_path())) {

@@ -42,11 +42,7 @@ TEST_CASE("Siegel reduction of randomly transformed matrices satisfies the reduc
   }
 }
 
-TEST_CASE("Siegel reduction of the reference matrices (shared data)") {
-  if (!have_reference()) {
-    MESSAGE("skipped: " << reference_json_path() << " not found");
-    return;
-  }
+TEST_CASE("Siegel reduction of the reference matrices (shared data)" * doctest::skip(!have_reference())) {
   set_mpfr_precision_bits(256);
   for (const auto& [name, text] : reference_matrices()) {
     CAPTURE(name);
@@ -111,11 +107,7 @@ TEST_CASE("the eigenvalues of Im Ω are not invariants (proofs/siegel.md §5)") 
   CHECK(std::abs(q.im.determinant() - w.im.determinant()) > 0.1);
 }
 
-TEST_CASE("the reference Bolza matrix and the README's exact formula have different Im spectra") {
-  if (!have_reference()) {
-    MESSAGE("skipped: " << reference_json_path() << " not found");
-    return;
-  }
+TEST_CASE("the reference Bolza matrix and the README's exact formula have different Im spectra" * doctest::skip(!have_reference())) {
   auto refs = reference_matrices();
   ComplexMatrix<double> sage = period_matrix_from_text<double>(refs.at("g2_bolza"));
   ComplexMatrix<double> readme = bolza_readme<double>();

@@ -390,11 +390,8 @@ long peak_rss_kib() {
 }
 }  // namespace
 
-TEST_CASE("bench: 1M-face flat torus grid at 256 bits (set PM_BENCH_REFINE=1)") {
-  if (!std::getenv("PM_BENCH_REFINE")) {
-    MESSAGE("skipped: set PM_BENCH_REFINE=1 to run the 1M-face refinement benchmark");
-    return;
-  }
+TEST_CASE("bench: 1M-face flat torus grid at 256 bits (set PM_BENCH_REFINE=1)" *
+          doctest::skip(std::getenv("PM_BENCH_REFINE") == nullptr)) {
   MpfrPrecision prec(256);
   // 1000 x 500 periodic grid, 1M faces; a flat torus with a skewed lattice so weights vary.
   const int nu = 1000, nv = 500;

@@ -10,6 +10,7 @@
 #include "topology/generators.hpp"
 #include "topology/symplectic.hpp"
 #include "topology/walk.hpp"
+#include "../test_support.hpp"
 
 using namespace pm;
 using namespace pm::test;
@@ -221,12 +222,8 @@ TEST_CASE("user cycles: basis check, non-canonical C reported, duals Kronecker")
   check_kronecker_system(o.complex, Ob.cycles, Ob.dual_cochains);
 }
 
-TEST_CASE("reference meshes: eight, elephant, kitten, fertility, botijo, seahorse, cheese") {
+TEST_CASE("reference meshes: eight, elephant, kitten, fertility, botijo, seahorse, cheese" * doctest::skip(pm::test::absent(PM_SHARED_DIR "/meshes"))) {
   const std::string dir = std::string(PM_SHARED_DIR) + "/meshes";
-  if (!std::filesystem::exists(dir)) {
-    MESSAGE("skipping: " << dir << " absent");
-    return;
-  }
   for (auto [file, genus] : {std::pair<const char*, int>{"eight.off", 2}, {"elephant.off", 3}, {"kitten.nv40k.off", 1},
                              {"fertility.off", 4}, {"botijo.off", 5}, {"seahorse2_100K.off", 8}, {"cheese.off", 133}}) {
     TestSurface s;
