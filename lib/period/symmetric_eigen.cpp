@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <string>
 
 #include "core/error.hpp"
 #include "solve/scalar.hpp"
@@ -20,6 +21,7 @@ SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::
   // mass is below 10^6·tol·scale and a sweep no longer reduces it (convergence is quadratic).
   const T tol = u * T(4 * (n + 1));
   T previous_off = -1;
+  const int max_sweeps = 100 + 2 * ScalarTraits<T>::bits();
   for (int sweep = 0;; ++sweep) {
     T off = 0, scale = 0;
     for (Eigen::Index p = 0; p < n; ++p) {
@@ -30,7 +32,14 @@ SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::
     if (off == 0 || off <= tol * scale) break;
     if (previous_off >= 0 && off >= previous_off && off <= T(1000000) * tol * scale) break;
     previous_off = off;
-    if (sweep >= 100) throw Error(ErrorCode::numerical_failure, "Jacobi eigensolver did not converge");
+    // Convergence is usually quadratic, but on nearly paired spectra (−M² of the energy method
+    // under a small perturbation) it was observed to be linear with ratio 1/2 per sweep, one bit
+    // per sweep: allow 2 sweeps per bit of precision beyond the usual 100 (proofs/period-matrix.md
+    // §7, test "jacobi: genus-3 Gram matrix at 512 bits (the Jacobi failure)"). A sweep of the
+    // 2g×2g matrices here costs O(g³), so the cap costs nothing when it is not reached.
+    if (sweep >= max_sweeps)
+      throw Error(ErrorCode::numerical_failure,
+                  "Jacobi eigensolver did not converge in " + std::to_string(max_sweeps) + " sweeps");
     for (Eigen::Index p = 0; p < n; ++p)
       for (Eigen::Index q = p + 1; q < n; ++q) {
         const T apq = A(p, q);
