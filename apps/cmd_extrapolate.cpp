@@ -19,14 +19,7 @@ namespace {
 
 /// The period matrix (energy method) of a closed or doubled surface at `precision`, as text.
 PeriodMatrixText level_period_matrix(const Surface& surface, const std::string& precision) {
-  AnalysisOptions options;
-  options.precision = parse_precision(precision);
-  options.error_estimate = false;
-  const Analysis analysis = analyze(surface, options);
-  const DecimalMatrix& d = analysis.omega_decimal();
-  PeriodMatrixText t;
-  t.re = d.re;
-  t.im = d.im;
+  PeriodMatrixText t = period_matrix_text(surface, precision);
   if (t.genus() == 0) throw Error(ErrorCode::bad_token, "a period matrix must have 1..64 rows", "$.period_matrix.re");
   return t;
 }

@@ -1,8 +1,15 @@
 // periodmatrix CLI: the commands of apps/cmd_generate_family.cpp, apps/cmd_extrapolate.cpp and
 // apps/cmd_reference.cpp. Each takes the arguments after its command word(s).
 #pragma once
+#include <string>
+
+#include <periodmatrix/periodmatrix.hpp>
 
 namespace pm::cli {
+
+/// The default (energy) method's Ω of one surface at `precision` (parse_precision text), as the
+/// decimal strings of the JSON, without the error estimate (extrapolate and reference).
+PeriodMatrixText period_matrix_text(const Surface& surface, const std::string& precision);
 
 /// True for `generate hyperelliptic ... --faces N` and `generate KIND ... --levels L` (argv
 /// starts after "generate").

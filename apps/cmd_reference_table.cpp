@@ -157,17 +157,6 @@ Surface regenerate(const Command& c, const std::string& tmp) {
   return s[0];
 }
 
-PeriodMatrixText omega_text(const Surface& s, const std::string& precision) {
-  AnalysisOptions o;
-  o.precision = parse_precision(precision);
-  o.error_estimate = false;
-  const Analysis analysis = analyze(s, o);
-  const DecimalMatrix& d = analysis.omega_decimal();
-  PeriodMatrixText t;
-  t.re = d.re;
-  t.im = d.im;
-  return t;
-}
 
 JsonValue text_json(const PeriodMatrixText& t) {
   auto part = [](const std::vector<std::vector<std::string>>& x) {
@@ -257,7 +246,7 @@ Limit compute_limit(const Entry& e, const std::string& tmp) {
   std::vector<long long> faces;
   for (const auto& c : e.family) {
     Surface s = regenerate(c, tmp);
-    texts.push_back(omega_text(s, "double"));
+    texts.push_back(period_matrix_text(s, "double"));
     faces.push_back(s.complex.num_faces());
   }
   set_mpfr_precision_bits(128);
@@ -294,7 +283,7 @@ int write_table(const CmdArgs& a) {
   for (const Entry& e : table()) {
     std::cerr << "periodmatrix reference: " << e.id << "\n";
     Surface s = regenerate(e.command, tmp);
-    PeriodMatrixText d256 = omega_text(s, "256"), d320 = omega_text(s, "320");
+    PeriodMatrixText d256 = period_matrix_text(s, "256"), d320 = period_matrix_text(s, "320");
     set_mpfr_precision_bits(320);
     auto m256 = period_matrix_from_text<Mpfr>(d256), m320 = period_matrix_from_text<Mpfr>(d320);
     const int digits = std::max(0, agreeing_digits(m256, m320) - 1);
@@ -397,7 +386,7 @@ int check_table(const CmdArgs& a) {
     }
     Surface s = regenerate(cmd, tmp);
     bool ok = s.complex.num_faces() == std::stoll(je.at("faces").number_text());
-    PeriodMatrixText t = omega_text(s, "256");
+    PeriodMatrixText t = period_matrix_text(s, "256");
     set_mpfr_precision_bits(256);
     auto now = period_matrix_from_text<Mpfr>(t);
     auto stored = period_matrix_from_text<Mpfr>(read_period_matrix_json(je.at("discrete")));
@@ -446,6 +435,18 @@ int cmd_reference_table(int argc, char** argv) {
   if (a.has("--write")) return write_table(a);
   if (a.has("--check")) return check_table(a);
   throw Error(ErrorCode::usage, "reference --check [--file reference/reference.json] [--max-faces N] | reference --write DIR [--sage FILE]");
+}
+
+PeriodMatrixText period_matrix_text(const Surface& surface, const std::string& precision) {
+  AnalysisOptions options;
+  options.precision = parse_precision(precision);
+  options.error_estimate = false;
+  const Analysis analysis = analyze(surface, options);
+  const DecimalMatrix& d = analysis.omega_decimal();
+  PeriodMatrixText t;
+  t.re = d.re;
+  t.im = d.im;
+  return t;
 }
 
 }  // namespace pm::cli

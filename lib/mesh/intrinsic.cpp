@@ -305,8 +305,7 @@ class IntrinsicValidation {
       if (!flipped.empty()) {
         std::vector<long long> inputs;
         for (int f : flipped) inputs.push_back(input_face_[f]);
-        s.notes.push_back("reoriented " + std::to_string(inputs.size()) + " faces (input faces " +
-                          mesh_detail::list_numbers(inputs) + ") to agree with the majority of their component");
+        s.notes.push_back(mesh_detail::reoriented_note(inputs));
       }
       out.push_back(std::move(s));
     }

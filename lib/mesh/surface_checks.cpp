@@ -97,4 +97,9 @@ std::string list_numbers(const std::vector<long long>& values, std::size_t shown
   return s;
 }
 
+std::string reoriented_note(const std::vector<long long>& input_faces) {
+  return "reoriented " + std::to_string(input_faces.size()) + " faces (input faces " + list_numbers(input_faces) +
+         ") to agree with the majority of their component";
+}
+
 }  // namespace pm::mesh_detail

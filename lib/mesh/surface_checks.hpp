@@ -47,5 +47,7 @@ Orientation orient_by_majority(const Complex& c, const std::vector<char>& parall
 
 /// "a, b, c, ... (N more)" of at most `shown` numbers.
 std::string list_numbers(const std::vector<long long>& values, std::size_t shown = 20);
+/// The note "reoriented n faces (input faces ...) to agree with the majority of their component".
+std::string reoriented_note(const std::vector<long long>& input_faces);
 
 }  // namespace pm::mesh_detail

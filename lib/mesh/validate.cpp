@@ -359,8 +359,7 @@ class EmbeddedValidation {
         std::vector<long long> input_faces;
         for (int t : flipped) input_faces.push_back(tris_.input_face[t]);
         input_faces.erase(std::unique(input_faces.begin(), input_faces.end()), input_faces.end());
-        s.notes.push_back("reoriented " + std::to_string(input_faces.size()) + " faces (input faces " +
-                          mesh_detail::list_numbers(input_faces) + ") to agree with the majority of their component");
+        s.notes.push_back(mesh_detail::reoriented_note(input_faces));
       }
       out.push_back(std::move(s));
     }
