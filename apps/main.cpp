@@ -6,6 +6,7 @@
 
 #include "cli.hpp"
 #include "cmd_reference.hpp"
+#include "cmd_study.hpp"
 
 namespace {
 
@@ -21,6 +22,7 @@ const char* kUsage = R"(usage:
   periodmatrix generate KIND [params] -o FILE    write a reference surface (see README)
   periodmatrix extrapolate MESH1 MESH2 ... [--json] [--orders 2,4,6] [--subdivide K]   limit h -> 0
   periodmatrix reference --check [--file F] [--max-faces N]   check the published reference table
+  periodmatrix study MESH [--precisions 24,53,..] [--levels K] --out DIR   rounding vs discretisation error
 
 period options:
   --method energy|gwy|all     methods shown (JSON always holds all); default energy
@@ -61,6 +63,7 @@ struct RawCommand {
 const RawCommand kRawCommands[] = {
     {"extrapolate", cmd_extrapolate},
     {"reference", cmd_reference_table},
+    {"study", cmd_study},
 };
 const Command kCommands[] = {
     {"period", cmd_period},     {"topology", cmd_topology}, {"validate", cmd_validate},

@@ -9,10 +9,10 @@
 #include "reduce/compare.hpp"
 
 namespace pm {
-namespace {
 
 template <class T>
-T max_abs_difference(const ComplexMatrix<T>& a, const ComplexMatrix<T>& b) {
+T max_entry_difference(const ComplexMatrix<T>& a, const ComplexMatrix<T>& b) {
+  if (a.rows() != b.rows()) throw Error(ErrorCode::usage, "period matrices of different sizes", std::to_string(a.rows()) + " and " + std::to_string(b.rows()));
   T m = 0;
   for (int i = 0; i < a.rows(); ++i)
     for (int j = 0; j < a.rows(); ++j) {
@@ -23,10 +23,12 @@ T max_abs_difference(const ComplexMatrix<T>& a, const ComplexMatrix<T>& b) {
   return m;
 }
 
+namespace {
+
 template <class T>
 T max_abs(const ComplexMatrix<T>& a) {
   ComplexMatrix<T> z{RealMatrix<T>::Zero(a.rows(), a.rows()), RealMatrix<T>::Zero(a.rows(), a.rows())};
-  return max_abs_difference(a, z);
+  return max_entry_difference(a, z);
 }
 
 /// h^p in T: exact repeated products for integer p, through double otherwise.
@@ -159,8 +161,8 @@ ExtrapolationResult<T> extrapolate(const std::vector<ExtrapolationLevel<T>>& inp
     std::vector<double> obs;
     const auto& col = A[k];
     for (int i = 0; i + 2 < (int)col.size(); ++i)
-      obs.push_back(observed_order(to_double(max_abs_difference(col[i], col[i + 1])),
-                                   to_double(max_abs_difference(col[i + 1], col[i + 2])), to_double(h[i + k]),
+      obs.push_back(observed_order(to_double(max_entry_difference(col[i], col[i + 1])),
+                                   to_double(max_entry_difference(col[i + 1], col[i + 2])), to_double(h[i + k]),
                                    to_double(h[i + k + 1]), to_double(h[i + k + 2])));
     return obs;
   };
@@ -198,7 +200,7 @@ ExtrapolationResult<T> extrapolate(const std::vector<ExtrapolationLevel<T>>& inp
   if ((int)A[m].size() >= 3 || m == 0) out.observed_orders.push_back(column_orders(m));
   for (int k = 0; k <= m; ++k) {
     const auto& col = A[k];
-    out.column_changes.push_back(col.size() >= 2 ? max_abs_difference(col[col.size() - 1], col[col.size() - 2]) : T(0));
+    out.column_changes.push_back(col.size() >= 2 ? max_entry_difference(col[col.size() - 1], col[col.size() - 2]) : T(0));
   }
   out.omega = A[m].back();
   auto w = m > 0 ? weights(h, n - 1 - m, m, out.orders) : std::vector<T>{T(1)};
@@ -207,9 +209,9 @@ ExtrapolationResult<T> extrapolate(const std::vector<ExtrapolationLevel<T>>& inp
 
   // Error estimate: against one term fewer (finest window) and the window one level coarser.
   T est = 0;
-  if (m >= 1) est = std::max(est, max_abs_difference(out.omega, A[m - 1].back()));
-  if (A[m].size() >= 2) est = std::max(est, max_abs_difference(out.omega, A[m][A[m].size() - 2]));
-  if (m == 0) est = max_abs_difference(raw[n - 1], raw[n - 2]);
+  if (m >= 1) est = std::max(est, max_entry_difference(out.omega, A[m - 1].back()));
+  if (A[m].size() >= 2) est = std::max(est, max_entry_difference(out.omega, A[m][A[m].size() - 2]));
+  if (m == 0) est = max_entry_difference(raw[n - 1], raw[n - 2]);
   const T rounding = T(1000) * unit_roundoff<T>() * max_abs(out.omega) * out.weight_sum;
   out.error_estimate = est + rounding;
 
@@ -230,8 +232,8 @@ ExtrapolationResult<T> extrapolate(const std::vector<ExtrapolationLevel<T>>& inp
   for (int k = 0; k <= m; ++k) {
     const auto& col = A[k];
     if (col.size() >= 3) {
-      T last = max_abs_difference(col[col.size() - 1], col[col.size() - 2]);
-      T before = max_abs_difference(col[col.size() - 2], col[col.size() - 3]);
+      T last = max_entry_difference(col[col.size() - 1], col[col.size() - 2]);
+      T before = max_entry_difference(col[col.size() - 2], col[col.size() - 3]);
       if (!(last < before) && before > 100 * rounding)
         out.warnings.push_back("extrapolants of column " + std::to_string(k) + " do not contract");
     }
@@ -246,7 +248,9 @@ ExtrapolationResult<T> extrapolate(const std::vector<ExtrapolationLevel<T>>& inp
   return out;
 }
 
-#define PM_X(T) template ExtrapolationResult<T> extrapolate<T>(const std::vector<ExtrapolationLevel<T>>&, const ExtrapolationOptions&);
+#define PM_X(T)                                                                                                  \
+  template ExtrapolationResult<T> extrapolate<T>(const std::vector<ExtrapolationLevel<T>>&, const ExtrapolationOptions&); \
+  template T max_entry_difference<T>(const ComplexMatrix<T>&, const ComplexMatrix<T>&);
 PM_INSTANTIATE_FLOAT_SCALARS(PM_X)
 #undef PM_X
 

@@ -64,6 +64,11 @@ struct ExtrapolationResult {
   std::vector<std::string> warnings;
 };
 
+/// max_ij |a_ij − b_ij| (complex moduli): the measure of error_estimate, column_changes and of
+/// `periodmatrix study`. Error(usage) when the sizes differ.
+template <class T>
+T max_entry_difference(const ComplexMatrix<T>& a, const ComplexMatrix<T>& b);
+
 /// Extrapolates `levels` (one surface, coarse to fine: faces strictly increasing; at least 2
 /// levels with given orders, 3 with estimated ones; same genus >= 1). Error(usage) on bad input;
 /// Error(usage) when consecutive members are not the same surface within ρ = 0.5 or only match
