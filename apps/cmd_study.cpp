@@ -152,7 +152,7 @@ std::string plot_script(const std::string& dir, const std::string& mesh, const s
      << "set datafile separator ','\nset datafile missing 'nan'\n"
      << "set terminal pngcairo size 1000,700 enhanced font 'DejaVu Sans,11'\n"
      << "set output " << gp_quote((std::filesystem::path(dir) / "study.png").string()) << "\n"
-     << "set logscale xy\nset grid\nset key below horizontal maxrows 4\nset format y '10^{%L}'\n"
+     << "set logscale xy\nset grid\nset key below horizontal maxrows 4\nset format y '10^{%L}'\nset format x '10^{%L}'\n"
      << "set title " << gp_quote("periodmatrix study: " + mesh) << " noenhanced\n"
      << "set xlabel 'faces (midpoint subdivision levels)'\n"
      << "set ylabel 'max_{ij} |ΔΩ_{ij}| (finest level''s basis)'\n"
@@ -183,31 +183,49 @@ void run_gnuplot(const std::string& script) {
     throw Error(ErrorCode::io, "gnuplot failed on the plot script (the CSV is written)", script);
 }
 
-/// The last line: where 53 bits stop being enough, or that they stay enough (levels in order).
-std::string verdict(const std::vector<StudyRow>& rows) {
-  std::string name;
-  for (const StudyRow& r : rows)
-    if (r.bits == 53 && name.empty()) name = r.precision;
-  if (name.empty()) return "53 bits (double) were not among --precisions, so this study does not say when double stops being enough.";
+/// Where the precision `name` (`who` in the text) stops being enough, or that it stays enough
+/// (levels in order; proofs/precision.md §7).
+std::string verdict(const std::vector<StudyRow>& rows, const std::string& name, const std::string& who) {
   const StudyRow* last = nullptr;
   for (const StudyRow& r : rows) {
     if (r.precision != name) continue;
     const std::string where = " at level " + std::to_string(r.level) + " (" + std::to_string(r.faces) + " faces)";
-    if (!r.ok()) return "Double (53 bits) stops being enough for this mesh" + where + ": the run failed (" + r.status + ").";
+    if (!r.ok()) return who + " stops being enough for this mesh" + where + ": the run failed (" + r.status + ").";
     if (!std::isfinite(r.discretisation)) continue;
     if (!(r.rounding <= r.discretisation))
-      return "Double (53 bits) stops being enough for this mesh" + where + ": its rounding error " + sci(r.rounding, 2) +
+      return who + " stops being enough for this mesh" + where + ": its rounding error " + sci(r.rounding, 2) +
              " exceeds the discretisation error " + sci(r.discretisation, 2) + ".";
     last = &r;
   }
-  if (!last) return "No level has a discretisation estimate, so this study cannot compare.";
+  if (!last) return "No level has a discretisation estimate, so this study cannot say whether " + who + " is enough.";
   const double ratio = last->discretisation / std::max(last->rounding, 1e-300);
+  // The trends per level (least squares of log10 over the levels): a heuristic, not a bound.
+  auto slope = [&](double StudyRow::*field) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const StudyRow& r : rows)
+      if (r.precision == name && std::isfinite(r.*field) && r.*field > 0) {
+        const double x = r.level, y = std::log10(r.*field);
+        n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+      }
+    return n >= 2 ? (n * sxy - sx * sy) / (n * sxx - sx * sx) : std::nan("");
+  };
+  const double se = slope(&StudyRow::rounding), sd = slope(&StudyRow::discretisation);
+  std::string trend;
+  if (std::isfinite(se) && std::isfinite(sd)) {
+    trend = "; per level the rounding error changes by a factor " + sci(std::pow(10.0, se), 1) +
+            " and the discretisation error by " + sci(std::pow(10.0, sd), 1);
+    if (se > sd)
+      trend += ", so at these trends they would meet near " +
+               sci(double(last->faces) * std::pow(4.0, std::log10(ratio) / (se - sd)), 0) + " faces";
+    else
+      trend += ", so at these trends they do not meet";
+  }
   const bool finest = &*std::find_if(rows.rbegin(), rows.rend(), [&](const StudyRow& r) { return r.precision == name; }) == last;
-  return "Double (53 bits) stays enough for this mesh up to " +
+  return who + " stays enough for this mesh up to " +
          std::string(finest ? "the largest size tried, " : "the largest size with a discretisation estimate, ") +
          std::to_string(last->faces) + " faces (level " + std::to_string(last->level) + "): its rounding error " +
          sci(last->rounding, 2) + " is " + sci(ratio, 1) + " times below the discretisation error " +
-         sci(last->discretisation, 2) + ".";
+         sci(last->discretisation, 2) + trend + ".";
 }
 
 }  // namespace
@@ -346,7 +364,15 @@ int cmd_study(int argc, char** argv) {
   std::cout << "wrote " << csv_path << ", " << gp_path << "\n";
   run_gnuplot(gp_path);
   std::cout << "wrote " << (std::filesystem::path(dir) / "study.png").string() << "\n";
-  std::cout << verdict(rows) << "\n";
+  std::string double_name;
+  for (const StudyPrecision& p : precisions)
+    if (p.precision.bits == 53 && double_name.empty()) double_name = p.name;
+  for (const StudyPrecision& p : precisions)
+    if (p.name != double_name)
+      std::cout << verdict(rows, p.name, p.name + (p.precision.kind == Precision::Kind::mpfr ? "-bit arithmetic" : "")) << "\n";
+  std::cout << (double_name.empty() ? std::string("53 bits (double) were not among --precisions, so this study does not say when double stops being enough.")
+                                    : verdict(rows, double_name, "Double (53 bits)"))
+            << "\n";
   return 0;
 }
 

@@ -41,7 +41,11 @@ last = open(sys.argv[2]).read().strip().splitlines()[-1]
 want = ("Double (53 bits) stays enough for this mesh up to the largest size tried, 4096 faces (level 2): "
         "its rounding error %.2e" % float(at[2, 53]["rounding_error"]))
 assert last.startswith(want), (last, want)
-assert ("the discretisation error %.2e." % d[2]) in last, last
+assert ("the discretisation error %.2e" % d[2]) in last, last
+# The trend clause: where the two would meet lies beyond the largest size (the gap is still open).
+import re
+m = re.search(r"would meet near ([0-9.e+]+) faces\.$", last)
+assert m and float(m.group(1)) > 4096, last
 PYEOF
   then pass "study: CSV rows and columns, errors fall with precision and level, final sentence"
   else fail "study: CSV or final sentence"; fi
