@@ -2,7 +2,9 @@
 //
 // One invocation measures ONE surface at several precisions, in one process, so the timings of
 // different precisions are directly comparable. bench/precision_vs_size.sh drives it over the
-// sizes; results, plots and findings are in bench/RESULTS.md ("Precision against size").
+// sizes; results, plots and findings are in bench/RESULTS.md ("Precision against size"). The
+// same study on any mesh, by midpoint subdivision and through the typed API, is the command
+// `periodmatrix study MESH --out DIR` (apps/cmd_study.cpp); both measure with pm::max_entry_difference.
 //
 //   bench_precision_vs_size torus <n_v>                 torus_of_revolution(2, 1, 2 n_v, n_v)
 //   bench_precision_vs_size genus <g> <resolution>      genus_surface(g, resolution)
@@ -59,6 +61,7 @@
 
 #include "core/complex.hpp"
 #include "core/error.hpp"
+#include "extrapolate/extrapolate.hpp"
 #include "forms/geometry.hpp"
 #include "forms/harmonic.hpp"
 #include "forms/wedge.hpp"
@@ -223,15 +226,14 @@ MpMatrix parse_square(const std::vector<std::string>& text) {
   return m;
 }
 
+/// max_ij |A_ij − B_ij| with complex moduli: the library's measure (also `periodmatrix study`'s).
+Mpfr max_modulus_difference(const pm::PeriodMatrix<Mpfr>& a, const pm::PeriodMatrix<Mpfr>& b) {
+  return pm::max_entry_difference<Mpfr>(pm::ComplexMatrix<Mpfr>{a.re, a.im}, pm::ComplexMatrix<Mpfr>{b.re, b.im});
+}
+
 /// max_ij |A_ij| with complex moduli.
 Mpfr max_modulus(const pm::PeriodMatrix<Mpfr>& a) {
-  Mpfr m = 0;
-  for (int i = 0; i < a.re.rows(); ++i)
-    for (int j = 0; j < a.re.cols(); ++j) {
-      Mpfr v = pm::sqrt_s(Mpfr(a.re(i, j) * a.re(i, j) + a.im(i, j) * a.im(i, j)));
-      if (v > m) m = v;
-    }
-  return m;
+  return max_modulus_difference(a, {MpMatrix::Zero(a.re.rows(), a.re.cols()), MpMatrix::Zero(a.re.rows(), a.re.cols())});
 }
 
 Mpfr max_abs(const MpMatrix& a) {
@@ -244,8 +246,7 @@ Mpfr max_abs(const MpMatrix& a) {
 
 /// max|A − B| / max|B|.
 double relative_difference(const pm::PeriodMatrix<Mpfr>& a, const pm::PeriodMatrix<Mpfr>& b) {
-  pm::PeriodMatrix<Mpfr> d{MpMatrix(a.re - b.re), MpMatrix(a.im - b.im)};
-  return pm::to_double(Mpfr(max_modulus(d) / max_modulus(b)));
+  return pm::to_double(Mpfr(max_modulus_difference(a, b) / max_modulus(b)));
 }
 
 /// The relative sensitivity of H ↦ period_energy(H): max over `samples` seeded symmetric δH.
@@ -271,8 +272,7 @@ double extraction_sensitivity(const MpMatrix& H, int samples) {
       }
     MpMatrix perturbed = H + dH;
     pm::PeriodMatrix<Mpfr> moved = pm::period_energy<Mpfr>(perturbed);
-    pm::PeriodMatrix<Mpfr> d{MpMatrix(moved.re - omega.re), MpMatrix(moved.im - omega.im)};
-    double ratio = pm::to_double(Mpfr((max_modulus(d) / omega_max) / (max_abs(dH) / h_max)));
+    double ratio = pm::to_double(Mpfr((max_modulus_difference(moved, omega) / omega_max) / (max_abs(dH) / h_max)));
     if (ratio > worst) worst = ratio;
   }
   return worst;
