@@ -271,6 +271,8 @@ int cmd_study(int argc, char** argv) {
     for (const StudyPrecision& p : precisions) {
       const StudyRun& ref = run_cached(k, p.reference);
       const StudyRun& run = run_cached(k, p.precision);
+      if ((ref.ok && ref.omega.genus() == 0) || (run.ok && run.omega.genus() == 0))
+        throw Error(ErrorCode::usage, "study needs a non-empty period matrix (genus >= 1, or an open surface whose double has genus >= 1)", mesh);
       max_bits = std::max({max_bits, ref.effective_bits, run.effective_bits});
       if (run.ok && ref.ok && run.cycles != ref.cycles)
         throw Error(ErrorCode::internal, "the symplectic basis changed with the precision", p.name);

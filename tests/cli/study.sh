@@ -74,4 +74,7 @@ run bad4 study "$WORK/torus.off" --precisions 53 --out "$WORK/plainfile/sub"
 expect_status bad4 "$(code_of io)" && pass "study: unwritable DIR" || fail "study: unwritable DIR"
 run bad5 study "$WORK/torus.off" --levels 0 --out "$WORK/b"
 expect_status bad5 "$(code_of usage)" && pass "study: --levels 0" || fail "study: --levels 0"
+run bad6 study "$DATA/cli/octahedron.off" --precisions 53 --out "$WORK/b"
+expect_status bad6 "$(code_of usage)" && grep -q 'non-empty period matrix' "$WORK/bad6.err" \
+  && pass "study: genus 0 refused" || fail "study: genus 0"
 finish
