@@ -57,7 +57,7 @@ int cmd_compare(const Args& a) {
   if (prec == "float128") return compare_at<Float128>(a, ta, tb);
   Precision p = parse_precision(prec);
   if (p.kind != Precision::Kind::mpfr) throw Error(ErrorCode::unsupported_precision, "compare runs in floating point", prec);
-  MpfrPrecisionGuard guard(p.bits);
+  MpfrPrecisionScope scope(p.bits);
   return compare_at<Mpfr>(a, ta, tb);
 }
 

@@ -77,7 +77,7 @@ int cmd_extrapolate(int argc, char** argv) {
   }
   // The extrapolation itself at twice the working bits (at least 128).
   const int bits = std::max(128, 2 * parse_precision(precision).bits);
-  MpfrPrecisionGuard guard(bits);
+  MpfrPrecisionScope scope(bits);
   std::vector<ExtrapolationLevel<Mpfr>> levels;
   for (size_t i = 0; i < inputs.size(); ++i)
     levels.push_back({inputs[i].first, faces[i], period_matrix_from_text<Mpfr>(texts[i]), IntMatrix()});

@@ -284,7 +284,7 @@ int cmd_study(int argc, char** argv) {
   if (max_bits == 0) throw Error(ErrorCode::numerical_failure, "no run of the study succeeded", mesh);
 
   // All comparisons well above every working precision.
-  MpfrPrecisionGuard guard(std::min(4096, max_bits + 64));
+  MpfrPrecisionScope scope(std::min(4096, max_bits + 64));
   // Each level's most precise successful Ω, into the extrapolation (which also finds each level's
   // transform into the finest level's basis).
   std::vector<ExtrapolationLevel<Mpfr>> chain;

@@ -354,7 +354,7 @@ void put_periods(MethodPeriods& mp, const PeriodMatrix<T>& o, int bits, int digi
     for (Eigen::Index k = 0; k < g; ++k) mp.omega(i, k) = {to_double(o.re(i, k)), to_double(o.im(i, k))};
   mp.decimal.re = decimal_table<T>(o.re, digits);
   mp.decimal.im = decimal_table<T>(o.im, digits);
-  MpfrPrecisionGuard guard(bits);
+  MpfrPrecisionScope scope(bits);
   mp.working.bits = bits;  // the conversion is exact: the guard's bits are >= bits
   mp.working.re = exact_mpfr_matrix<T>(o.re);
   mp.working.im = exact_mpfr_matrix<T>(o.im);
@@ -617,7 +617,7 @@ Analysis analyze(const Surface& s, const AnalysisOptions& options) {
     case Precision::Kind::long_double: numeric_in_input_numbering<long double>(s, d, b.basis, options, clock, a); break;
     case Precision::Kind::float128: numeric_in_input_numbering<Float128>(s, d, b.basis, options, clock, a); break;
     case Precision::Kind::mpfr: {
-      MpfrPrecisionGuard guard(options.precision.bits);
+      MpfrPrecisionScope scope(options.precision.bits);
       a.precision_name = std::to_string(mpfr_precision_bits()) + "-bit MPFR";
       numeric_in_input_numbering<Mpfr>(s, d, b.basis, options, clock, a);
       break;

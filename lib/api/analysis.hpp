@@ -225,7 +225,7 @@ struct Topology {
 /// Everything the pipeline computes for one component. Genus 0: empty matrices.
 struct Analysis : Topology {
   Precision precision;          ///< as asked
-  std::string precision_name;   ///< effective, e.g. "257-bit MPFR" → now exactly "256-bit MPFR"
+  std::string precision_name;   ///< effective, e.g. "256-bit MPFR" (exactly the bits asked)
   Method default_method = Method::energy;
   /// Doubled open surfaces: the genus of the double, K of its real structure (Re Ω = K/2 in the
   /// adapted basis) and max |Re Ω − K/2| of the default method. double_genus = −1 when closed.
@@ -274,8 +274,10 @@ struct Analysis : Topology {
 Topology topology(const Surface& surface, const AnalysisOptions& options = {});
 
 /// The whole pipeline on one connected component. Non-orientable: the topology only (omega()
-/// throws). Open: doubled (Error(open_surface) when !options.double_open). Thread-safe: it never
-/// changes the caller's MPFR default precision.
+/// throws). Open: doubled (Error(open_surface) when !options.double_open). Thread-safe: an MPFR
+/// precision of b bits runs at exactly b bits in a per-thread scope (MpfrPrecisionScope), so
+/// concurrent calls at different precisions run in parallel, give the bits of sequential calls,
+/// and never change the caller's precision.
 Analysis analyze(const Surface& surface, const AnalysisOptions& options = {});
 
 }  // namespace pm

@@ -180,7 +180,7 @@ void propagate_to_omega(const PeriodResult<T>& result, const PmMatrix<T>& dH, Er
   const T inf = std::numeric_limits<double>::infinity();
   const MethodResult<T>& energy = result.method("energy");
   est.omega_scale = std::max(max_abs_entry<T>(energy.omega.re), max_abs_entry<T>(energy.omega.im));
-  MpfrPrecisionGuard guard(std::min(std::max(2 * bits, 160), 4096));
+  MpfrPrecisionScope scope(std::min(std::max(2 * bits, 160), 4096));
   PmMatrix<Mpfr> Hhi = exact_mpfr_matrix<T>(result.H);
   PeriodMatrix<Mpfr> base = period_energy<Mpfr>(Hhi);
   PmMatrix<Mpfr> reT = exact_mpfr_matrix<T>(energy.omega.re), imT = exact_mpfr_matrix<T>(energy.omega.im);

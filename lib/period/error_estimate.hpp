@@ -33,7 +33,7 @@ struct ErrorEstimate {
 /// recover the complex the forms live on. Cost: one pass over the edges plus, for the
 /// sensitivity, (2g)(2g+1) evaluations of the energy method at max(2·bits, 160) bits
 /// (2g ≤ 16; above that 16 evaluations along fixed directions, flagged as a sampled estimate).
-/// The MPFR default precision is unchanged afterwards (MpfrPrecisionGuard).
+/// The MPFR default precision is unchanged afterwards (MpfrPrecisionScope).
 template <class T>
 ErrorEstimate<T> estimate_period_error(const Complex& complex, const std::vector<T>& sq_lengths,
                                        const std::vector<std::vector<std::int64_t>>& dual_cochains,

@@ -63,7 +63,7 @@ ExactPeriodResult exact_period_data(const Complex& complex, const std::vector<Ra
   ex.W = rational_table(p.W);
   ex.S = rational_table(p.S);
   const int bits = (digits * 333 + 99) / 100 + 64;
-  MpfrPrecisionGuard guard(std::min(bits, 4096));
+  MpfrPrecisionScope scope(std::min(bits, 4096));
   ex.evaluation_bits = mpfr_precision_bits();
   if (g == 1) {
     ExactGenusOneTau tau = exact_genus_one_tau(p.H);
@@ -125,7 +125,7 @@ Verification verify_periods(const Surface& input, const DoubledSurface* doubled,
                             const PeriodOptions& options, const PeriodResult<T>& result) {
   const int bits2 = verification_bits<T>();
   auto t0 = std::chrono::steady_clock::now();
-  MpfrPrecisionGuard guard(bits2);
+  MpfrPrecisionScope scope(bits2);
   std::vector<Mpfr> sq = squared_lengths<Mpfr>(input);
   if (doubled) sq = pull_back_edge_values(*doubled, sq);
   const Complex& complex = doubled ? doubled->surface.complex : input.complex;
@@ -201,7 +201,7 @@ Certificate certify_periods(const Surface& input, const DoubledSurface* doubled,
   std::vector<std::vector<double>> f(dual_cochains.size(), std::vector<double>(complex.num_vertices));
   for (size_t k = 0; k < dual_cochains.size(); ++k)
     for (int v = 0; v < complex.num_vertices; ++v) f[k][v] = hf.potentials(v, static_cast<Eigen::Index>(k));
-  MpfrPrecisionGuard guard(bits);  // certify_im_period sets the MPFR default itself
+  MpfrPrecisionScope scope(bits);  // certify_im_period sets the MPFR default itself
   CertifiedEnclosure enc = certify_im_period(complex, sq, dual_cochains, f, bits);
   Certificate c;
   for (const auto& iv : enc.im_diagonal)

@@ -6,7 +6,7 @@
 
 #include "core/error.hpp"
 #include "reduce/lattice.hpp"
-#include "reduce/scalar_math.hpp"
+#include "solve/scalar.hpp"
 #include "reduce/siegel.hpp"
 
 namespace pm {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "reduce/scalar_math.hpp"
+#include "solve/scalar.hpp"
 
 namespace pm {
 

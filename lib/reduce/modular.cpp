@@ -1,7 +1,7 @@
 #include "reduce/modular.hpp"
 
 #include "core/error.hpp"
-#include "reduce/scalar_math.hpp"
+#include "solve/scalar.hpp"
 #include "reduce/siegel.hpp"
 
 namespace pm {

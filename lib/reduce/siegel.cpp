@@ -4,7 +4,7 @@
 
 #include "core/error.hpp"
 #include "reduce/lattice.hpp"
-#include "reduce/scalar_math.hpp"
+#include "solve/scalar.hpp"
 
 namespace pm {
 

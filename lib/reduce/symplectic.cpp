@@ -3,7 +3,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "reduce/scalar_math.hpp"
+#include "solve/scalar.hpp"
 
 namespace pm {
 

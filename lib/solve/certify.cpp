@@ -10,18 +10,6 @@ namespace pm {
 
 namespace {
 
-/// Restores the MPFR default precision on scope exit.
-class PrecisionScope {
- public:
-  explicit PrecisionScope(int bits) : saved_(mpfr_precision_bits()) { set_mpfr_precision_bits(bits); }
-  ~PrecisionScope() { set_mpfr_precision_bits(saved_); }
-  PrecisionScope(const PrecisionScope&) = delete;
-  PrecisionScope& operator=(const PrecisionScope&) = delete;
-
- private:
-  int saved_;
-};
-
 /// Closed interval with outward-rounded MPFR endpoints (at the default precision when created).
 struct Interval {
   Mpfr lo, hi;
@@ -136,7 +124,7 @@ CertifiedEnclosure certify_im_period(const Complex& c, const std::vector<Rationa
     if (static_cast<int>(cochains[k].size()) != E || static_cast<int>(potentials[k].size()) != V)
       throw Error(ErrorCode::usage, "certify_im_period: cochain or potential of the wrong size",
                   "cochain " + std::to_string(k));
-  PrecisionScope scope(std::max(bits, 64));
+  MpfrPrecisionScope scope(std::max(bits, 64));
   CertifiedEnclosure result;
   result.genus = g;
   result.bits = mpfr_precision_bits();

@@ -9,32 +9,32 @@
 
 namespace pm {
 
-int set_mpfr_precision_bits(int bits) {
+static void check_mpfr_bits(int bits) {
   if (bits < 24 || bits > 4096)
     throw Error(ErrorCode::unsupported_precision, "MPFR precision must be 24..4096 bits",
                 std::to_string(bits) + " bits");
-  // Boost takes decimal digits; pick the fewest digits whose binary precision is >= bits.
-  for (unsigned d = 1;; ++d) {
-    Mpfr::default_precision(d);
-    if (mpfr_precision_bits() >= bits) return mpfr_precision_bits();
-  }
 }
 
-namespace {
-std::recursive_mutex& mpfr_default_precision_mutex() {
-  static std::recursive_mutex m;
-  return m;
-}
-}  // namespace
-
-MpfrPrecisionGuard::MpfrPrecisionGuard(int bits)
-    : lock_(mpfr_default_precision_mutex()), saved_digits10_(Mpfr::default_precision()) {
-  bits_ = set_mpfr_precision_bits(bits);
+unsigned long mpfr_thread_bits() { return boost::multiprecision::detail::pm_mpfr_thread_bits; }
+void set_mpfr_thread_bits(unsigned long bits) {
+  boost::multiprecision::detail::pm_mpfr_thread_bits = bits;
 }
 
-MpfrPrecisionGuard::~MpfrPrecisionGuard() { Mpfr::default_precision(saved_digits10_); }
+MpfrPrecisionScope::MpfrPrecisionScope(int bits) : bits_(bits), saved_(mpfr_thread_bits()) {
+  check_mpfr_bits(bits);
+  set_mpfr_thread_bits(static_cast<unsigned long>(bits));
+}
+
+MpfrPrecisionScope::~MpfrPrecisionScope() { set_mpfr_thread_bits(saved_); }
+
+int set_mpfr_precision_bits(int bits) {
+  check_mpfr_bits(bits);
+  set_mpfr_thread_bits(static_cast<unsigned long>(bits));
+  return bits;
+}
 
 int mpfr_precision_bits() {
+  if (unsigned long bits = mpfr_thread_bits()) return static_cast<int>(bits);
   Mpfr probe = 0;
   return static_cast<int>(mpfr_get_prec(probe.backend().data()));
 }

@@ -9,10 +9,41 @@
 #include <boost/multiprecision/eigen.hpp>
 #include <boost/multiprecision/float128.hpp>
 #include <boost/multiprecision/gmp.hpp>
-#include <boost/multiprecision/mpfr.hpp>
+// Everything Boost's MPFR header includes, first, so that the macro below renames nothing in them.
+#include <boost/cstdint.hpp>
+#include <boost/math/special_functions/fpclassify.hpp>
+#include <boost/multiprecision/debug_adaptor.hpp>
+#include <boost/multiprecision/detail/atomic.hpp>
+#include <boost/multiprecision/detail/big_lanczos.hpp>
+#include <boost/multiprecision/detail/digits.hpp>
+#include <boost/multiprecision/number.hpp>
+#include <mpfr.h>
+
+#include <algorithm>
 #include <cmath>
-#include <mutex>
+#include <cstdint>
 #include <string>
+#include <type_traits>
+
+#include "core/error.hpp"
+
+// Exact MPFR precision in bits, per thread. Boost 1.74 keeps the default precision of
+// mpfr_float_backend<0> as one process-wide count of decimal digits and converts it with
+// detail::digits10_2_2 whenever a value is created (77 digits give 257 bits; no count gives 256).
+// Here, and only here, Boost's MPFR header is compiled with that conversion routed through
+// pm_mpfr_new_value_bits, which returns this thread's MpfrPrecisionScope bits when one is active
+// and Boost's own conversion otherwise. No other file of the project includes Boost's MPFR
+// header (tests/solve/test_scalar.cpp checks the exact bits and the per-thread independence).
+namespace boost::multiprecision::detail {
+/// Bits of new Mpfr values on this thread; 0 means Boost's process-wide decimal default.
+inline thread_local unsigned long pm_mpfr_thread_bits = 0;
+inline unsigned long pm_mpfr_new_value_bits(unsigned long digits10) {
+  return pm_mpfr_thread_bits != 0 ? pm_mpfr_thread_bits : digits10_2_2(digits10);
+}
+}  // namespace boost::multiprecision::detail
+#define digits10_2_2 pm_mpfr_new_value_bits
+#include <boost/multiprecision/mpfr.hpp>
+#undef digits10_2_2
 
 namespace pm {
 
@@ -24,33 +55,38 @@ using Rational = boost::multiprecision::number<boost::multiprecision::gmp_ration
 using BigInt = boost::multiprecision::number<boost::multiprecision::gmp_int,
                                              boost::multiprecision::et_off>;
 
-/// Sets the working precision of Mpfr values created from now on, in bits (24..4096). Boost
-/// expresses MPFR precision in decimal digits, so the effective precision is the smallest one
-/// Boost can express that is >= bits; it is returned (and is what reports must quote).
-int set_mpfr_precision_bits(int bits);
-/// The precision in bits of Mpfr values created now.
-int mpfr_precision_bits();
-
-/// Sets the MPFR working precision (set_mpfr_precision_bits) for a scope and restores the
-/// caller's default exactly on exit. Boost's default MPFR precision is process-wide, so a guard
-/// also holds one process-wide recursive lock: the MPFR sections of concurrent analyses run one
-/// after another and give the bits of sequential calls; nested guards in one thread are fine.
-class MpfrPrecisionGuard {
+/// The MPFR working precision of this thread for the scope's lifetime: every Mpfr value created
+/// meanwhile on this thread (literals, temporaries, results of arithmetic) has exactly `bits`
+/// bits. The destructor restores the thread's previous precision, also during unwinding. Other
+/// threads are unaffected, so concurrent analyses at different precisions run in parallel and give
+/// the bits of sequential calls. pm::parallel_for hands the caller's precision to its workers.
+/// Throws Error(unsupported_precision) unless 24 <= bits <= 4096.
+class MpfrPrecisionScope {
  public:
-  explicit MpfrPrecisionGuard(int bits);
-  ~MpfrPrecisionGuard();
-  MpfrPrecisionGuard(const MpfrPrecisionGuard&) = delete;
-  MpfrPrecisionGuard& operator=(const MpfrPrecisionGuard&) = delete;
-  int bits() const { return bits_; }  ///< the effective bits
+  explicit MpfrPrecisionScope(int bits);
+  ~MpfrPrecisionScope();
+  MpfrPrecisionScope(const MpfrPrecisionScope&) = delete;
+  MpfrPrecisionScope& operator=(const MpfrPrecisionScope&) = delete;
+  int bits() const { return bits_; }
 
  private:
-  std::unique_lock<std::recursive_mutex> lock_;
-  unsigned saved_digits10_;
   int bits_;
+  unsigned long saved_;
 };
 
-/// Per-scalar facts and the few functions generic code needs. Generic code calls pm::sqrt_s etc.
-/// rather than std:: or boost:: directly, so every scalar in the set works the same way.
+/// Sets this thread's MPFR working precision to exactly `bits` (24..4096), without restoring it;
+/// returns `bits`. Prefer MpfrPrecisionScope, which restores the caller's precision.
+int set_mpfr_precision_bits(int bits);
+/// The precision in bits of Mpfr values created now on this thread.
+int mpfr_precision_bits();
+/// This thread's scope precision in bits, 0 when none is set (Boost's process-wide default
+/// applies); for handing the precision to worker threads (set_mpfr_thread_bits).
+unsigned long mpfr_thread_bits();
+void set_mpfr_thread_bits(unsigned long bits);
+
+/// Per-scalar facts and the functions generic code needs (sqrt_s, abs_s, log_s, exp_s, cos_s,
+/// sin_s, atan_s, floor_s, isfinite_s, pi_s, nearest_integer). Generic code calls these rather
+/// than std:: or boost:: directly, so every scalar in the set works the same way.
 template <class T>
 struct ScalarTraits;
 
@@ -114,6 +150,62 @@ template <class T>
 T from_double(double x) {
   return T(x);
 }
+
+inline double log_s(double x) { return std::log(x); }
+inline long double log_s(long double x) { return std::log(x); }
+inline Float128 log_s(const Float128& x) { return boost::multiprecision::log(x); }
+inline Mpfr log_s(const Mpfr& x) { return boost::multiprecision::log(x); }
+
+inline double exp_s(double x) { return std::exp(x); }
+inline long double exp_s(long double x) { return std::exp(x); }
+inline Float128 exp_s(const Float128& x) { return boost::multiprecision::exp(x); }
+inline Mpfr exp_s(const Mpfr& x) { return boost::multiprecision::exp(x); }
+
+inline double cos_s(double x) { return std::cos(x); }
+inline long double cos_s(long double x) { return std::cos(x); }
+inline Float128 cos_s(const Float128& x) { return boost::multiprecision::cos(x); }
+inline Mpfr cos_s(const Mpfr& x) { return boost::multiprecision::cos(x); }
+
+inline double sin_s(double x) { return std::sin(x); }
+inline long double sin_s(long double x) { return std::sin(x); }
+inline Float128 sin_s(const Float128& x) { return boost::multiprecision::sin(x); }
+inline Mpfr sin_s(const Mpfr& x) { return boost::multiprecision::sin(x); }
+
+inline double atan_s(double x) { return std::atan(x); }
+inline long double atan_s(long double x) { return std::atan(x); }
+inline Float128 atan_s(const Float128& x) { return boost::multiprecision::atan(x); }
+inline Mpfr atan_s(const Mpfr& x) { return boost::multiprecision::atan(x); }
+
+inline double floor_s(double x) { return std::floor(x); }
+inline long double floor_s(long double x) { return std::floor(x); }
+inline Float128 floor_s(const Float128& x) { return boost::multiprecision::floor(x); }
+inline Mpfr floor_s(const Mpfr& x) { return boost::multiprecision::floor(x); }
+
+inline bool isfinite_s(double x) { return std::isfinite(x); }
+inline bool isfinite_s(long double x) { return std::isfinite(x); }
+inline bool isfinite_s(const Float128& x) { return boost::multiprecision::isfinite(x); }
+inline bool isfinite_s(const Mpfr& x) { return boost::multiprecision::isfinite(x); }
+
+/// π at the working precision of T (4 atan 1, computed at the current MPFR precision for Mpfr).
+template <class T>
+T pi_s() {
+  return 4 * atan_s(T(1));
+}
+
+/// The integer n = floor(x + 1/2), so that x - n lies in [-1/2, 1/2). Throws
+/// Error(numerical_failure) when x is not finite or |n| would exceed 2^62.
+template <class T>
+std::int64_t nearest_integer(const T& x) {
+  if (!isfinite_s(x)) throw Error(ErrorCode::numerical_failure, "rounding a non-finite value");
+  T n = floor_s(x + T(1) / 2);
+  if (abs_s(n) > T(4611686018427387904.0))
+    throw Error(ErrorCode::numerical_failure, "integer part exceeds 2^62", to_decimal(to_double(x)));
+  if constexpr (std::is_floating_point_v<T>)
+    return static_cast<std::int64_t>(n);
+  else
+    return n.template convert_to<long long>();
+}
+
 
 }  // namespace pm
 

@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "solve/scalar.hpp"
+
 namespace pm {
 
 namespace {
@@ -71,7 +73,9 @@ void parallel_for(int count, int threads, const std::function<void(int)>& body) 
   std::vector<std::exception_ptr> errors(count);
   // Static interleaved assignment: thread t runs i = t, t + threads, ... (the results' placement
   // is by index, so the assignment never shows in the output).
+  const unsigned long mpfr_bits = mpfr_thread_bits();  // the workers compute at the caller's
   auto run = [&](int t) {
+    set_mpfr_thread_bits(mpfr_bits);
     for (int i = t; i < count; i += threads) {
       try {
         body(i);

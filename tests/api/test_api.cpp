@@ -238,6 +238,13 @@ TEST_CASE("api: analyze from two threads at different MPFR precisions gives the 
   CHECK(mpfr_precision_bits() == caller_bits);
 }
 
+TEST_CASE("api: an MPFR precision of b bits runs at exactly b bits") {
+  for (const char* bits : {"96", "200", "256"}) {
+    Analysis a = analyze(flat_torus(0.25, 1.5, 4, 4), at(bits));
+    CHECK(a.precision_name == std::string(bits) + "-bit MPFR");
+  }
+}
+
 TEST_CASE("api: to_json is the CLI's component object; the document wraps it") {
   Surface s = flat_torus(0.25, 1.5, 4, 4);
   Analysis a = analyze(s);

@@ -77,7 +77,7 @@ TEST_CASE("compare end to end, and the result as JSON") {
   set_mpfr_precision_bits(128);
   const int before = mpfr_precision_bits();
   {
-    MpfrPrecisionGuard guard(256);
+    MpfrPrecisionScope scope(256);
     CompareResult<Mpfr> hp = compare_period_matrix_text<Mpfr>(a, b, "1e-30");
     CHECK(hp.equivalent);
     CHECK(hp.distance < Mpfr("1e-70"));

@@ -18,7 +18,7 @@ using namespace pm;
 TEST_CASE("jacobi: genus-3 Gram matrix at 512 bits (the Jacobi failure)") {
   std::ifstream in(std::string(PM_TEST_DATA_DIR) + "/period/genus3_jacobi_H.txt");
   REQUIRE(in.good());
-  MpfrPrecisionGuard guard(512);
+  MpfrPrecisionScope scope(512);
   PmMatrix<Mpfr> H(6, 6);
   for (int i = 0; i < 6; ++i)
     for (int k = 0; k < 6; ++k) {

@@ -10,7 +10,6 @@
 #include "json/json.hpp"
 #include "reduce/compare.hpp"
 #include "reduce/symplectic.hpp"
-#include "reduce/scalar_math.hpp"
 #include "solve/scalar.hpp"
 
 namespace pm::test {

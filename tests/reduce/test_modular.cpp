@@ -3,7 +3,7 @@
 
 #include "helpers.hpp"
 #include "reduce/modular.hpp"
-#include "reduce/scalar_math.hpp"
+#include "solve/scalar.hpp"
 
 using namespace pm;
 using namespace pm::test;
