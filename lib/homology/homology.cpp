@@ -34,17 +34,39 @@ SparseIntMatrix boundary_matrix_1(const Complex& c) {
 SparseIntMatrix boundary_matrix_2(const Complex& c, const std::vector<int>& sign) {
   if ((int)sign.size() != c.num_halfedges())
     throw Error(ErrorCode::usage, "halfedge_sign must have one entry per half-edge");
-  std::vector<IntTriplet> t;
-  t.reserve(sign.size());
-  for (int h = 0; h < c.num_halfedges(); ++h) {
-    if (sign[h] != 1 && sign[h] != -1)
-      throw Error(ErrorCode::usage, "half-edge sign must be +1 or -1", "half-edge " + std::to_string(h));
-    const int e = c.he_edge[h];
-    if (c.tail(h) != c.head(h) && sign[h] != (c.tail(h) == c.edge_tail(e) ? 1 : -1))
-      throw Error(ErrorCode::usage, "half-edge sign contradicts its vertices", "half-edge " + std::to_string(h));
-    t.push_back({e, Complex::face(h), sign[h]});
+  // Column by column (face by face): the three sides sorted by edge, equal edges summed, zeros dropped.
+  const int F = c.num_faces();
+  std::vector<std::int64_t> col_start(std::size_t(F) + 1, 0), value;
+  std::vector<int> row_index;
+  row_index.reserve(sign.size());
+  value.reserve(sign.size());
+  for (int f = 0; f < F; ++f) {
+    std::pair<int, int> side[3];
+    for (int i = 0; i < 3; ++i) {
+      const int h = 3 * f + i;
+      if (sign[h] != 1 && sign[h] != -1)
+        throw Error(ErrorCode::usage, "half-edge sign must be +1 or -1", "half-edge " + std::to_string(h));
+      const int e = c.he_edge[h];
+      if (e < 0 || e >= c.num_edges()) throw Error(ErrorCode::usage, "half-edge edge index out of range");
+      if (c.tail(h) != c.head(h) && sign[h] != (c.tail(h) == c.edge_tail(e) ? 1 : -1))
+        throw Error(ErrorCode::usage, "half-edge sign contradicts its vertices", "half-edge " + std::to_string(h));
+      side[i] = {e, sign[h]};
+    }
+    if (side[1].first < side[0].first) std::swap(side[0], side[1]);
+    if (side[2].first < side[1].first) std::swap(side[1], side[2]);
+    if (side[1].first < side[0].first) std::swap(side[0], side[1]);
+    for (int i = 0; i < 3;) {
+      int j = i, sum = 0;
+      for (; j < 3 && side[j].first == side[i].first; ++j) sum += side[j].second;
+      if (sum != 0) {
+        row_index.push_back(side[i].first);
+        value.push_back(sum);
+      }
+      i = j;
+    }
+    col_start[f + 1] = static_cast<std::int64_t>(row_index.size());
   }
-  return SparseIntMatrix::from_triplets(c.num_edges(), c.num_faces(), std::move(t));
+  return SparseIntMatrix::from_columns(c.num_edges(), F, std::move(col_start), std::move(row_index), std::move(value));
 }
 
 SparseIntMatrix boundary_matrix_2(const Complex& c) { return boundary_matrix_2(c, halfedge_signs(c)); }
@@ -61,12 +83,12 @@ int count_components_of_1_skeleton(const Complex& c) {
 HomologyGroups compute_homology(const Complex& c, const std::vector<int>& sign) {
   // d1 needs no Smith form: rank d1 = V - #components, all invariant factors 1 (Theorem D1).
   const int r1 = c.num_vertices - count_components_of_1_skeleton(c);
-  const SmithForm s2 = compute_smith_form(boundary_matrix_2(c, sign));
+  SmithInvariants s2 = smith_invariants(boundary_matrix_2(c, sign));
   HomologyGroups g;
   g.rank_boundary_1 = r1;
-  g.rank_boundary_2 = s2.rank();
-  g.betti = {c.num_vertices - r1, c.num_edges() - r1 - s2.rank(), c.num_faces() - s2.rank()};
-  g.torsion[1] = s2.nontrivial_invariant_factors();
+  g.rank_boundary_2 = s2.rank;
+  g.betti = {c.num_vertices - r1, c.num_edges() - r1 - s2.rank, c.num_faces() - s2.rank};
+  g.torsion[1] = std::move(s2.nontrivial);
   return g;
 }
 

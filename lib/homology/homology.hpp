@@ -51,7 +51,7 @@ int count_components_of_1_skeleton(const Complex& complex);
 /// Exact homology (proofs/homology.md, Theorem H): betti = (V - r1, E - r1 - r2, F - r2), torsion
 /// of H_1 = invariant factors > 1 of d2's Smith form, H_0 and H_2 = ker d2 free. r1 = rank d1 =
 /// V - count_components_of_1_skeleton (Theorem D1: d1's invariant factors are all 1, so no
-/// Smith form of d1 is computed). About O(nnz log nnz) on a surface mesh.
+/// Smith form of d1 is computed). O(nnz) on a surface mesh: the Smith form of d2 is fill-free there (smith_invariants, Lemma E4).
 HomologyGroups compute_homology(const Complex& complex);
 HomologyGroups compute_homology(const Complex& complex, const std::vector<int>& halfedge_sign);
 

@@ -27,10 +27,22 @@ SparseIntMatrix SparseIntMatrix::from_triplets(int rows, int cols, std::vector<I
     if (x.row < 0 || x.row >= rows || x.col < 0 || x.col >= cols)
       throw Error(ErrorCode::usage, "triplet index out of range",
                   "(" + std::to_string(x.row) + ", " + std::to_string(x.col) + ")");
-  std::sort(t.begin(), t.end(), [](const IntTriplet& a, const IntTriplet& b) {
-    return a.col != b.col ? a.col < b.col : a.row < b.row;
-  });
+  const auto by_column = [](const IntTriplet& a, const IntTriplet& b) { return a.col < b.col; };
+  if (std::is_sorted(t.begin(), t.end(), by_column)) {  // e.g. d2, built face by face: sort each column
+    for (std::size_t i = 0; i < t.size();) {
+      std::size_t j = i + 1;
+      while (j < t.size() && t[j].col == t[i].col) ++j;
+      std::sort(t.begin() + i, t.begin() + j, [](const IntTriplet& a, const IntTriplet& b) { return a.row < b.row; });
+      i = j;
+    }
+  } else {
+    std::sort(t.begin(), t.end(), [](const IntTriplet& a, const IntTriplet& b) {
+      return a.col != b.col ? a.col < b.col : a.row < b.row;
+    });
+  }
   std::vector<std::int64_t> count(std::size_t(cols) + 1, 0);
+  m.row_index_.reserve(t.size());
+  m.value_.reserve(t.size());
   for (std::size_t i = 0; i < t.size();) {
     std::size_t j = i;
     std::int64_t sum = 0;
@@ -48,6 +60,26 @@ SparseIntMatrix SparseIntMatrix::from_triplets(int rows, int cols, std::vector<I
   }
   for (int c = 0; c < cols; ++c) count[c + 1] += count[c];
   m.col_start_ = std::move(count);
+  return m;
+}
+
+SparseIntMatrix SparseIntMatrix::from_columns(int rows, int cols, std::vector<std::int64_t> col_start,
+                                              std::vector<int> row_index, std::vector<std::int64_t> value) {
+  SparseIntMatrix m(rows, cols);
+  const std::int64_t nnz = static_cast<std::int64_t>(row_index.size());
+  if (static_cast<int>(col_start.size()) != cols + 1 || col_start.front() != 0 || col_start.back() != nnz ||
+      static_cast<std::int64_t>(value.size()) != nnz)
+    throw Error(ErrorCode::usage, "from_columns: inconsistent CSC arrays");
+  for (int c = 0; c < cols; ++c) {
+    if (col_start[c + 1] < col_start[c]) throw Error(ErrorCode::usage, "from_columns: column starts decrease");
+    for (std::int64_t k = col_start[c]; k < col_start[c + 1]; ++k)
+      if (row_index[k] < 0 || row_index[k] >= rows || value[k] == 0 ||
+          (k > col_start[c] && row_index[k] <= row_index[k - 1]))
+        throw Error(ErrorCode::usage, "from_columns: bad entry", "column " + std::to_string(c));
+  }
+  m.col_start_ = std::move(col_start);
+  m.row_index_ = std::move(row_index);
+  m.value_ = std::move(value);
   return m;
 }
 

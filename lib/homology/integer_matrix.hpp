@@ -49,6 +49,10 @@ class SparseIntMatrix {
   /// Sums duplicate (row, col) pairs, drops zeros. Throws Error(usage) on an index out of
   /// range and Error(numerical_failure) if a sum overflows int64. O(nnz log nnz).
   static SparseIntMatrix from_triplets(int rows, int cols, std::vector<IntTriplet> triplets);
+  /// From CSC arrays (col_start [cols + 1] from 0 to nnz, row indices strictly increasing within a
+  /// column, values nonzero); Error(usage) when they are not. O(nnz).
+  static SparseIntMatrix from_columns(int rows, int cols, std::vector<std::int64_t> col_start,
+                                      std::vector<int> row_index, std::vector<std::int64_t> value);
 
   int rows() const { return rows_; }
   int cols() const { return cols_; }

@@ -387,6 +387,276 @@ class SparseEliminator {
 };
 
 // ---------------------------------------------------------------------------------------------
+// Fill-free phase: singleton pivots and zero column combinations on the unchanged input
+// ---------------------------------------------------------------------------------------------
+// The matrix is held once in CSC (the input) and once in CSR (positions into the CSC), flat.
+// A line is live until it is eliminated; the current matrix is always diag(pivots) ⊕ (the input
+// restricted to live rows × live columns), because every step below is fill-free: a pivot on a
+// singleton row or column (only the other line's entries are cleared), or the zeroing of one
+// column by a ±1 combination of live columns that sums to zero (proofs/homology.md, Lemma E4).
+// So values are never written and a line's live entries are found by scanning its static list.
+class FillFreePeeler {
+ public:
+  /// Records its operations into *record unless record is null.
+  FillFreePeeler(const SparseIntMatrix& a, SmithForm* record)
+      : a_(a), record_(record), m_(a.rows()), n_(a.cols()) {
+    if (a.nnz() > std::numeric_limits<int>::max())
+      throw Error(ErrorCode::count_too_large, "Smith normal form: more than 2^31-1 nonzero entries");
+    row_count_.assign(m_, 0);
+    col_count_.resize(n_);
+    for (int c = 0; c < n_; ++c) {
+      col_count_[c] = static_cast<int>(a.col_start(c + 1) - a.col_start(c));
+      for (std::int64_t k = a.col_start(c); k < a.col_start(c + 1); ++k) ++row_count_[a.row_index(k)];
+    }
+    row_start_.resize(std::size_t(m_) + 1);  // nnz <= INT_MAX: int offsets
+    row_start_[0] = 0;
+    for (int r = 0; r < m_; ++r) row_start_[r + 1] = row_start_[r] + row_count_[r];
+    row_col_.resize(a.nnz());
+    row_pos_.resize(a.nnz());
+    for (int c = 0; c < n_; ++c)  // row_start_[r] runs to the end of row r, then moves up one
+      for (std::int64_t k = a.col_start(c); k < a.col_start(c + 1); ++k) {
+        const int t = row_start_[a.row_index(k)]++;
+        row_col_[t] = c;
+        row_pos_[t] = static_cast<int>(k);
+      }
+    for (int r = m_; r > 0; --r) row_start_[r] = row_start_[r - 1];
+    row_start_[0] = 0;
+    row_state_.assign(m_, kLive);
+    col_state_.assign(n_, kLive);
+    if (record_) pivots.reserve(std::min(m_, n_));
+  }
+
+  /// Peels singletons; when none is left, zeroes one column of every closed ±1 block and peels
+  /// again, until neither applies (at most kMaxRounds zeroing rounds).
+  void run() {
+    for (int r = 0; r < m_; ++r)
+      if (row_count_[r] == 1) queue_.push_back(code(kRow, r));
+    for (int c = 0; c < n_; ++c)
+      if (col_count_[c] == 1) queue_.push_back(code(kCol, c));
+    for (int round = 0;; ++round) {
+      peel();
+      if (round == kMaxRounds || !zero_closed_blocks()) break;
+    }
+  }
+
+  std::vector<std::tuple<int, int, std::int64_t>> pivots;  ///< (row, col, ±1) in elimination order, if recording
+  int num_pivots = 0;
+
+  bool row_pivot(int r) const { return row_state_[r] == kPivot; }
+  bool col_pivot(int c) const { return col_state_[c] == kPivot; }
+  /// The entries of live rows × live columns (the input's values), column by column.
+  std::vector<IntTriplet> remaining() const {
+    std::vector<IntTriplet> out;
+    for (int c = 0; c < n_; ++c) {
+      if (col_state_[c] != kLive || col_count_[c] == 0) continue;
+      for (std::int64_t k = a_.col_start(c); k < a_.col_start(c + 1); ++k)
+        if (row_state_[a_.row_index(k)] == kLive) out.push_back({a_.row_index(k), c, a_.value(k)});
+    }
+    return out;
+  }
+
+ private:
+  static constexpr char kLive = 0, kPivot = 1, kZeroed = 2;  // kZeroed: a column made zero
+  static constexpr int kRow = 0, kCol = 1, kMaxRounds = 8;
+  static std::int64_t code(int kind, int line) { return 2 * std::int64_t(line) + kind; }
+
+  void push(int kind, int line) { queue_.push_back(code(kind, line)); }
+
+  void peel() {
+    for (; head_ < queue_.size(); ++head_) {
+      const int kind = static_cast<int>(queue_[head_] & 1), line = static_cast<int>(queue_[head_] >> 1);
+      if (kind == kRow) {
+        if (row_state_[line] != kLive || row_count_[line] != 1) continue;
+        int t = row_start_[line];
+        while (col_state_[row_col_[t]] != kLive) ++t;
+        pivot_singleton_row(line, row_col_[t], a_.value(row_pos_[t]));
+      } else {
+        if (col_state_[line] != kLive || col_count_[line] != 1) continue;
+        std::int64_t k = a_.col_start(line);
+        while (row_state_[a_.row_index(k)] != kLive) ++k;
+        pivot_singleton_col(a_.row_index(k), line, a_.value(k));
+      }
+    }
+    queue_.clear();
+    head_ = 0;
+  }
+
+  // Row p's only live entry is a = a_pq: R_i -= a_iq a R_p clears column q; nothing else changes.
+  void pivot_singleton_row(int p, int q, std::int64_t a) {
+    if (a != 1 && a != -1) return;  // a non-unit singleton stays for the dense phase
+    for (std::int64_t k = a_.col_start(q); k < a_.col_start(q + 1); ++k)
+      if (a_.value(k) == std::numeric_limits<std::int64_t>::min()) return;  // -value would overflow
+    for (std::int64_t k = a_.col_start(q); k < a_.col_start(q + 1); ++k) {
+      const int i = a_.row_index(k);
+      if (i == p || row_state_[i] != kLive) continue;
+      if (record_) record_add_small(record_->row_ops, i, p, -a_.value(k) * a);
+      if (--row_count_[i] == 1) push(kRow, i);
+    }
+    row_state_[p] = col_state_[q] = kPivot;
+    ++num_pivots;
+    if (record_) pivots.emplace_back(p, q, a);
+  }
+
+  // Column q's only live entry is a = a_pq: C_j -= a_pj a C_q clears row p.
+  void pivot_singleton_col(int p, int q, std::int64_t a) {
+    if (a != 1 && a != -1) return;
+    for (int t = row_start_[p]; t < row_start_[p + 1]; ++t)
+      if (a_.value(row_pos_[t]) == std::numeric_limits<std::int64_t>::min()) return;
+    for (int t = row_start_[p]; t < row_start_[p + 1]; ++t) {
+      const int j = row_col_[t];
+      if (j == q || col_state_[j] != kLive) continue;
+      if (record_) record_add_small(record_->col_ops, j, q, -a_.value(row_pos_[t]) * a);
+      if (--col_count_[j] == 1) push(kCol, j);
+    }
+    row_state_[p] = col_state_[q] = kPivot;
+    ++num_pivots;
+    if (record_) pivots.emplace_back(p, q, a);
+  }
+
+  // The other live entry (column, value) of a live row with exactly two, one of them in column f.
+  std::pair<int, std::int64_t> other_entry(int i, int f) const {
+    for (int t = row_start_[i]; t < row_start_[i + 1]; ++t) {
+      const int g = row_col_[t];
+      if (g != f && col_state_[g] == kLive) return {g, a_.value(row_pos_[t])};
+    }
+    return {-1, 0};
+  }
+
+  // Closed blocks: sets S of live columns, connected through live rows, such that every live row
+  // meeting S has exactly two live entries, both ±1, and signs ε (ε = 1 on the first column r)
+  // make Σ_{f∈S} ε_f C_f = 0. Then C_r += Σ_{f≠r} ε_f C_f makes column r zero (Lemma E4), and its
+  // rows lose an entry, which restarts the peeling. Returns whether any column was zeroed.
+  bool zero_closed_blocks() {
+    if (sign_.empty()) sign_.assign(n_, 0);
+    std::fill(sign_.begin(), sign_.end(), 0);
+    bool progress = false;
+    for (int r = 0; r < n_; ++r) {
+      if (col_state_[r] != kLive || col_count_[r] == 0 || sign_[r] != 0) continue;
+      block_.assign(1, r);
+      sign_[r] = 1;
+      bool closed = true;
+      for (std::size_t b = 0; b < block_.size(); ++b) {
+        const int f = block_[b];
+        for (std::int64_t k = a_.col_start(f); k < a_.col_start(f + 1); ++k) {
+          const int i = a_.row_index(k);
+          if (row_state_[i] != kLive) continue;
+          const std::int64_t aif = a_.value(k);
+          if (row_count_[i] != 2 || (aif != 1 && aif != -1)) {
+            closed = false;
+            continue;
+          }
+          const auto [g, aig] = other_entry(i, f);
+          if (aig != 1 && aig != -1) {
+            closed = false;
+            continue;
+          }
+          const signed char want = static_cast<signed char>(-sign_[f] * aif * aig);  // ε_f a_if + ε_g a_ig = 0
+          if (sign_[g] == 0) {
+            sign_[g] = want;
+            block_.push_back(g);
+          } else if (sign_[g] != want) {
+            closed = false;
+          }
+        }
+      }
+      if (!closed) continue;
+      if (record_)
+        for (std::size_t b = 1; b < block_.size(); ++b) record_add_small(record_->col_ops, r, block_[b], sign_[block_[b]]);
+      col_state_[r] = kZeroed;
+      for (std::int64_t k = a_.col_start(r); k < a_.col_start(r + 1); ++k) {
+        const int i = a_.row_index(k);
+        if (row_state_[i] == kLive && --row_count_[i] == 1) push(kRow, i);
+      }
+      progress = true;
+    }
+    return progress;
+  }
+
+  const SparseIntMatrix& a_;
+  SmithForm* record_;
+  int m_, n_;
+  std::vector<int> row_start_;  // CSR of the input: row r is row_start_[r] .. row_start_[r+1]-1
+  std::vector<int> row_col_, row_pos_;    // column and CSC position of each CSR entry
+  std::vector<int> row_count_, col_count_;  // live entries of each live line
+  std::vector<char> row_state_, col_state_;
+  std::vector<std::int64_t> queue_;  // lines that became singletons, FIFO (2 line + kind)
+  std::size_t head_ = 0;
+  std::vector<signed char> sign_;  // ε of zero_closed_blocks (0: not reached this round)
+  std::vector<int> block_;
+};
+
+/// The distinct rows and columns of `entries`, increasing, and the position of a line in such a list.
+struct LeftoverLines {
+  std::vector<int> rows, cols;
+  explicit LeftoverLines(const std::vector<IntTriplet>& entries) {
+    for (const auto& t : entries) rows.push_back(t.row), cols.push_back(t.col);
+    for (auto* lines : {&rows, &cols}) {
+      std::sort(lines->begin(), lines->end());
+      lines->erase(std::unique(lines->begin(), lines->end()), lines->end());
+    }
+  }
+  static int local(const std::vector<int>& lines, int x) {
+    return static_cast<int>(std::lower_bound(lines.begin(), lines.end(), x) - lines.begin());
+  }
+};
+
+/// Unit pivots of the sparse phase: the fill-free phase, then Markowitz elimination with fill on
+/// what it leaves (compacted to its nonzero lines). Pivots are in elimination order; `remaining`
+/// are the nonzero entries left (original indices).
+struct UnitElimination {
+  int num_pivots = 0;
+  std::vector<std::tuple<int, int, std::int64_t>> pivots;  // only when recording
+  std::vector<char> row_pivot, col_pivot;                  // only when recording
+  std::vector<IntTriplet> remaining;
+};
+
+UnitElimination eliminate_unit_pivots(const SparseIntMatrix& a, SmithForm* record) {
+  UnitElimination out;
+  std::vector<IntTriplet> rest;
+  {
+    FillFreePeeler peeler(a, record);
+    peeler.run();
+    out.num_pivots = peeler.num_pivots;
+    out.pivots = std::move(peeler.pivots);
+    if (record) {
+      out.row_pivot.resize(a.rows());
+      out.col_pivot.resize(a.cols());
+      for (int r = 0; r < a.rows(); ++r) out.row_pivot[r] = peeler.row_pivot(r);
+      for (int c = 0; c < a.cols(); ++c) out.col_pivot[c] = peeler.col_pivot(c);
+    }
+    rest = peeler.remaining();
+  }
+  if (rest.empty()) return out;
+  // Compact the leftover lines (increasing original index) and eliminate with fill.
+  const LeftoverLines lines(rest);
+  const std::vector<int>&rows = lines.rows, &cols = lines.cols;
+  for (auto& t : rest) t.row = LeftoverLines::local(rows, t.row), t.col = LeftoverLines::local(cols, t.col);
+  const SparseIntMatrix block =
+      SparseIntMatrix::from_triplets(static_cast<int>(rows.size()), static_cast<int>(cols.size()), std::move(rest));
+  SmithForm ops;
+  SparseEliminator elim(block, ops);
+  elim.run();
+  if (record) {
+    for (ElementaryOperation op : ops.row_ops) {
+      op.target = rows[op.target], op.source = rows[op.source];
+      record->row_ops.push_back(op);
+    }
+    for (ElementaryOperation op : ops.col_ops) {
+      op.target = cols[op.target], op.source = cols[op.source];
+      record->col_ops.push_back(op);
+    }
+  }
+  out.num_pivots += static_cast<int>(elim.pivots.size());
+  if (record)
+    for (auto [p, q, v] : elim.pivots) {
+      out.pivots.emplace_back(rows[p], cols[q], v);
+      out.row_pivot[rows[p]] = out.col_pivot[cols[q]] = 1;
+    }
+  for (const auto& t : elim.remaining()) out.remaining.push_back({rows[t.row], cols[t.col], t.value});
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
 // Applying operations to vectors
 // ---------------------------------------------------------------------------------------------
 using Kind = ElementaryOperation::Kind;
@@ -633,18 +903,31 @@ SmithForm dense_smith_form(const DenseIntMatrix& a) {
   return s;
 }
 
+namespace {
+
+void check_dense_block(int block_rows, int block_cols, std::int64_t max_dense_entries) {
+  if (std::int64_t(block_rows) * block_cols > max_dense_entries)
+    throw Error(ErrorCode::numerical_failure,
+                "Smith normal form: the block left after unit-pivot elimination is too large for the "
+                "dense routine",
+                std::to_string(block_rows) + " x " + std::to_string(block_cols));
+}
+
+}  // namespace
+
 SmithForm compute_smith_form(const SparseIntMatrix& a, std::int64_t max_dense_entries) {
   SmithForm s;
   s.rows = a.rows();
   s.cols = a.cols();
-  SparseEliminator elim(a, s);
-  elim.run();
+  UnitElimination elim = eliminate_unit_pivots(a, &s);
   const int k = static_cast<int>(elim.pivots.size());
   s.num_unit_pivots = k;
   // Make every pivot +1: negate its row.
   for (auto [p, q, v] : elim.pivots)
     if (v < 0) record_simple(s.row_ops, Kind::negate, p);
   // Order: pivots, then lines of the remaining nonzero block, then the remaining zero lines.
+  std::vector<char> row_in_block(s.rows, 0), col_in_block(s.cols, 0);
+  for (const auto& t : elim.remaining) row_in_block[t.row] = col_in_block[t.col] = 1;
   std::vector<int> row_perm, col_perm;
   row_perm.reserve(s.rows);
   col_perm.reserve(s.cols);
@@ -653,22 +936,18 @@ SmithForm compute_smith_form(const SparseIntMatrix& a, std::int64_t max_dense_en
     col_perm.push_back(q);
   }
   for (int r = 0; r < s.rows; ++r)
-    if (!elim.row_done(r) && elim.row_count(r) > 0) row_perm.push_back(r);
+    if (row_in_block[r]) row_perm.push_back(r);
   for (int c = 0; c < s.cols; ++c)
-    if (!elim.col_done(c) && elim.col_count(c) > 0) col_perm.push_back(c);
+    if (col_in_block[c]) col_perm.push_back(c);
   const int block_rows = static_cast<int>(row_perm.size()) - k;
   const int block_cols = static_cast<int>(col_perm.size()) - k;
   for (int r = 0; r < s.rows; ++r)
-    if (!elim.row_done(r) && elim.row_count(r) == 0) row_perm.push_back(r);
+    if (!elim.row_pivot[r] && !row_in_block[r]) row_perm.push_back(r);
   for (int c = 0; c < s.cols; ++c)
-    if (!elim.col_done(c) && elim.col_count(c) == 0) col_perm.push_back(c);
+    if (!elim.col_pivot[c] && !col_in_block[c]) col_perm.push_back(c);
   s.dense_block_rows = block_rows;
   s.dense_block_cols = block_cols;
-  if (std::int64_t(block_rows) * block_cols > max_dense_entries)
-    throw Error(ErrorCode::numerical_failure,
-                "Smith normal form: the block left after unit-pivot elimination is too large for the "
-                "dense routine",
-                std::to_string(block_rows) + " x " + std::to_string(block_cols));
+  check_dense_block(block_rows, block_cols, max_dense_entries);
   // position of each original line after the permutation
   std::vector<int> row_pos(s.rows), col_pos(s.cols);
   for (int i = 0; i < s.rows; ++i) row_pos[row_perm[i]] = i;
@@ -678,13 +957,36 @@ SmithForm compute_smith_form(const SparseIntMatrix& a, std::int64_t max_dense_en
   s.diagonal.assign(k, ExactInteger(1));
   if (block_rows > 0 && block_cols > 0) {
     DenseIntMatrix block(block_rows, block_cols);
-    for (const auto& t : elim.remaining()) {
+    for (const auto& t : elim.remaining) {
       // the negations touched pivot rows only, so remaining entries keep their sign
       block(row_pos[t.row] - k, col_pos[t.col] - k) = t.value;
     }
     dense_smith_in_place(block, s, k);
   }
   return s;
+}
+
+SmithInvariants smith_invariants(const SparseIntMatrix& a, std::int64_t max_dense_entries) {
+  UnitElimination elim = eliminate_unit_pivots(a, nullptr);
+  SmithInvariants out;
+  out.unit_pivots = elim.num_pivots;
+  const LeftoverLines lines(elim.remaining);
+  out.dense_block_rows = static_cast<int>(lines.rows.size());
+  out.dense_block_cols = static_cast<int>(lines.cols.size());
+  check_dense_block(out.dense_block_rows, out.dense_block_cols, max_dense_entries);
+  SmithForm rest;
+  if (!elim.remaining.empty()) {
+    DenseIntMatrix block(out.dense_block_rows, out.dense_block_cols);
+    for (const auto& t : elim.remaining)
+      block(LeftoverLines::local(lines.rows, t.row), LeftoverLines::local(lines.cols, t.col)) = t.value;
+    dense_smith_in_place(block, rest, 0);
+  }
+  out.rank = out.unit_pivots + rest.rank();
+  for (auto& d : rest.diagonal)
+    if (d == 1) ++out.unit_factors;
+    else out.nontrivial.push_back(std::move(d));
+  out.unit_factors += out.unit_pivots;
+  return out;
 }
 
 }  // namespace pm

@@ -81,16 +81,31 @@ struct SmithForm {
   DenseIntMatrix materialize_D(int max_dimension = 2000) const;
 };
 
-/// Exact Smith normal form of a sparse matrix. Phase 1 eliminates on unit pivots (+-1) chosen
-/// Markowitz-style: repeatedly the row or column with the fewest nonzeros, and in it the unit
-/// entry whose crossing line has the fewest nonzeros (singletons first: leaf elimination); lines of
-/// equal count are served first-queued-first from a bucket queue (O(1) per push/pop). On a
-/// surface's boundary operators this is exactly spanning-tree contraction (d1) and dual-tree
-/// face merging (d2), so it eliminates everything but the homology in about O(nnz log nnz).
-/// Phase 2 runs dense_smith_form's algorithm on the remaining nonzero block (GMP entries).
-/// Throws Error(numerical_failure) if that block exceeds max_dense_entries entries.
-/// Deterministic. See proofs/homology.md ("Elimination").
+/// Exact Smith normal form of a sparse matrix. Phase 1 eliminates on unit pivots (+-1) without
+/// fill and in linear time: singleton rows and columns (leaf elimination), and, when none is left,
+/// one column of every closed +-1 block made zero by the signed sum of the block's columns (on a
+/// closed orientable surface's d2 that is the sum of the consistently oriented faces), after which
+/// the peeling resumes; on a surface's boundary operators this is dual-tree face peeling from the
+/// boundary or from one face. What it leaves (a closed non-orientable block, non-unit entries)
+/// goes to a Markowitz elimination with fill: repeatedly the row or column with the fewest
+/// nonzeros, and in it the unit entry whose crossing line has the fewest nonzeros, lines of equal
+/// count served first-queued-first from a bucket queue. Phase 2 runs dense_smith_form's algorithm
+/// on the remaining nonzero block (GMP entries). Throws Error(numerical_failure) if that block
+/// exceeds max_dense_entries entries, Error(count_too_large) above 2^31-1 nonzeros.
+/// Deterministic. See proofs/homology.md ("Elimination", Lemma E4).
 SmithForm compute_smith_form(const SparseIntMatrix& a, std::int64_t max_dense_entries = 4'000'000);
+
+/// The D of the Smith form U A V = D alone (rank and invariant factors), by the same elimination
+/// as compute_smith_form without recording U and V: O(nnz) memory beside the input on a surface.
+struct SmithInvariants {
+  int rank = 0;                          ///< r
+  int unit_factors = 0;                  ///< how many d_i are 1 (the leading ones)
+  std::vector<ExactInteger> nontrivial;  ///< the d_i > 1, each dividing the next
+  int unit_pivots = 0;                   ///< how many came from sparse unit pivots (informational)
+  int dense_block_rows = 0;              ///< size of the block left to the dense routine
+  int dense_block_cols = 0;
+};
+SmithInvariants smith_invariants(const SparseIntMatrix& a, std::int64_t max_dense_entries = 4'000'000);
 
 /// Exact Smith normal form of a dense matrix by the classic gcd (Euclidean) algorithm: the
 /// smallest nonzero entry is moved to the pivot, its row and column are reduced by division with

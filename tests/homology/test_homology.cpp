@@ -233,6 +233,18 @@ void check_d1_routes_agree(const Complex& c, const std::vector<int>& signs, cons
                                        c.num_faces() - s2.rank()};
   CHECK(h.betti == betti_smith);
   CHECK(h.torsion[1] == s2.nontrivial_invariant_factors());
+  // U d2 V = D with the transforms of the fill-free phase (zeroed closed blocks included)
+  if (c.num_edges() <= 300 && c.num_faces() <= 300) {
+    const SparseIntMatrix d2 = boundary_matrix_2(c, signs);
+    CHECK(multiply(multiply(s2.materialize_U(), d2.to_dense()), s2.materialize_V()) == s2.materialize_D());
+  }
+  // a closed orientable connected complex leaves nothing to the phases with fill (Lemma E4)
+  bool closed = true;
+  for (int t : c.he_twin) closed = closed && t >= 0;
+  if (closed && c.orientable && count_components_of_1_skeleton(c) == 1) {
+    CHECK(s2.num_unit_pivots == c.num_faces() - 1);
+    CHECK(s2.dense_block_rows == 0);
+  }
 }
 
 HomologyGroups check_all(const Complex& c, const std::vector<int>& signs) {

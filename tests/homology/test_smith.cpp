@@ -132,6 +132,56 @@ void check_smith(const Grid& grid, const SmithForm& s) {
   CHECK(s.diagonal == invariant_factors_by_minors(grid));
 }
 
+// smith_invariants (no transforms) against the invariant factors from minors.
+void check_invariants(const Grid& grid, const SmithInvariants& s) {
+  const std::vector<ExactInteger> d = invariant_factors_by_minors(grid);
+  CHECK(s.rank == static_cast<int>(d.size()));
+  std::vector<ExactInteger> expanded(s.unit_factors, ExactInteger(1));
+  expanded.insert(expanded.end(), s.nontrivial.begin(), s.nontrivial.end());
+  CHECK(expanded == d);
+}
+
+// Incidence-like matrices of "closed ±1 blocks": the faces of n x m periodic grids (2nm columns,
+// 3nm rows, two ±1 entries per row whose signed column sum vanishes when `orientable`), then
+// every row and column multiplied by a random sign and both permuted. Not orientable: one
+// row's two entries get the same sign relative to the face signs (a Klein-bottle-like gluing).
+SparseIntMatrix signed_block(Draw& draw, int n, int m, bool orientable, int* rows) {
+  // edges of the grid torus: horizontal, vertical, diagonal per vertex
+  auto vtx = [&](int i, int j) { return ((i % n) + n) % n + n * (((j % m) + m) % m); };
+  auto edge = [&](int kind, int i, int j) { return 3 * vtx(i, j) + kind; };
+  std::vector<IntTriplet> t;
+  const int F = 2 * n * m, E = 3 * n * m;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int f = 2 * vtx(i, j);
+      // lower triangle (i,j)-(i+1,j)-(i+1,j+1): h(i,j) + v(i+1,j) - d(i,j)
+      t.push_back({edge(0, i, j), f, 1});
+      t.push_back({edge(1, i + 1, j), f, 1});
+      t.push_back({edge(2, i, j), f, -1});
+      // upper triangle (i,j)-(i+1,j+1)-(i,j+1): d(i,j) - h(i,j+1) - v(i,j)
+      t.push_back({edge(2, i, j), f + 1, 1});
+      t.push_back({edge(0, i, j + 1), f + 1, -1});
+      t.push_back({edge(1, i, j), f + 1, -1});
+    }
+  if (!orientable)
+    for (auto& x : t)
+      if (x.row == edge(0, 0, 0) && x.col == 0) x.value = -x.value;
+  std::vector<int> row_sign(E), col_sign(F), row_perm(E), col_perm(F);
+  for (auto& x : row_sign) x = draw(0, 1) ? 1 : -1;
+  for (auto& x : col_sign) x = draw(0, 1) ? 1 : -1;
+  std::iota(row_perm.begin(), row_perm.end(), 0);
+  std::iota(col_perm.begin(), col_perm.end(), 0);
+  for (int k = E - 1; k > 0; --k) std::swap(row_perm[k], row_perm[draw(0, k)]);
+  for (int k = F - 1; k > 0; --k) std::swap(col_perm[k], col_perm[draw(0, k)]);
+  for (auto& x : t) {
+    x.value *= row_sign[x.row] * col_sign[x.col];
+    x.row = row_perm[x.row];
+    x.col = col_perm[x.col];
+  }
+  *rows = E;
+  return SparseIntMatrix::from_triplets(E, F, std::move(t));
+}
+
 }  // namespace
 
 TEST_CASE("smith: U A V = D, unimodular, divisibility, invariant factors = quotients of gcds of minors") {
@@ -144,6 +194,7 @@ TEST_CASE("smith: U A V = D, unimodular, divisibility, invariant factors = quoti
     CAPTURE(trial);
     check_smith(a, dense_smith_form(DenseIntMatrix::from_rows(a)));
     check_smith(a, compute_smith_form(to_sparse(a)));
+    check_invariants(a, smith_invariants(to_sparse(a)));
   }
   for (int k : kinds) CHECK(k > 30);
 }
@@ -193,6 +244,10 @@ TEST_CASE("smith: sparse elimination and the dense routine agree on larger spars
     const SmithForm sparse = compute_smith_form(to_sparse(a));
     const SmithForm dense = dense_smith_form(DenseIntMatrix::from_rows(a));
     CHECK(sparse.diagonal == dense.diagonal);
+    const SmithInvariants inv = smith_invariants(to_sparse(a));
+    std::vector<ExactInteger> expanded(inv.unit_factors, ExactInteger(1));
+    expanded.insert(expanded.end(), inv.nontrivial.begin(), inv.nontrivial.end());
+    CHECK(expanded == dense.diagonal);
     const DenseIntMatrix m = DenseIntMatrix::from_rows(a);
     CHECK(multiply(multiply(sparse.materialize_U(), m), sparse.materialize_V()) == sparse.materialize_D());
   }
@@ -212,4 +267,35 @@ TEST_CASE("smith: materialize refuses large transforms; zero and empty matrices"
   CHECK(empty.rank() == 0);
   const SmithForm one = dense_smith_form(DenseIntMatrix::from_rows({{-6}}));
   CHECK(one.diagonal == std::vector<ExactInteger>{6});
+}
+
+TEST_CASE("smith: closed ±1 blocks are eliminated fill-free, signs and order arbitrary (Lemma E4)") {
+  Draw draw(11);
+  for (int trial = 0; trial < 6; ++trial) {
+    const int n = draw(3, 9), m = draw(3, 9);
+    int E = 0;
+    const SparseIntMatrix a = signed_block(draw, n, m, true, &E);
+    const int F = a.cols();
+    // the orientable block: rank F - 1, every factor 1, nothing left to the fill-in or dense phases
+    const SmithInvariants inv = smith_invariants(a);
+    CHECK(inv.rank == F - 1);
+    CHECK(inv.unit_factors == F - 1);
+    CHECK(inv.nontrivial.empty());
+    CHECK(inv.unit_pivots == F - 1);
+    CHECK(inv.dense_block_rows == 0);
+    const SmithForm s = compute_smith_form(a);
+    CHECK(s.num_unit_pivots == F - 1);
+    CHECK(s.dense_block_rows == 0);
+    CHECK(multiply(multiply(s.materialize_U(), a.to_dense()), s.materialize_V()) == s.materialize_D());
+    // one gluing reversed: rank F, factors 1, ..., 1, 2 (the Klein bottle's Z/2), from both routines
+    const SparseIntMatrix k = signed_block(draw, n, m, false, &E);
+    const SmithInvariants kinv = smith_invariants(k);
+    CHECK(kinv.rank == F);
+    CHECK(kinv.unit_factors == F - 1);
+    CHECK(kinv.nontrivial == std::vector<ExactInteger>{2});
+    const SmithForm ks = compute_smith_form(k);
+    CHECK(ks.diagonal == dense_smith_form(k.to_dense()).diagonal);
+    CHECK(ks.rank() == F);
+    CHECK(multiply(multiply(ks.materialize_U(), k.to_dense()), ks.materialize_V()) == ks.materialize_D());
+  }
 }
