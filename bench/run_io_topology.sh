@@ -8,7 +8,10 @@
 # real:      every /work/shared/meshes/**/*.{off,obj,ply} (skipped when the directory is absent).
 # cli:       `periodmatrix topology MESH --json` (read + validate + homology + basis) on the 1.66M-face
 #            genus-2 OFF of bench/make_big_mesh.sh, for each binary of $CLI_BINS (default: the build's),
-#            alternating, RUNS times; min wall, min CPU (user + sys) and max RSS of each. BIG=path overrides.
+#            alternating, RUNS times; min wall, min CPU (user + sys), max RSS and minor page faults of each,
+#            and the load average before and after. BIG=path overrides. Then the stages (read, load =
+#            read + validate + Δ-complex, homology, basis with dual cochains) from the bench_io_topology
+#            next to each binary (<build>/bench/bench_io_topology), alternating, min over RUNS.
 # Times are "CPU / wall" seconds of this process (single-threaded code: CPU is the undisturbed
 # cost on a shared machine). Every measurement runs RUNS (default 3) times, each in a fresh process; the table shows the
 # minimum of each column over the runs (the machine is shared, the minimum is the least disturbed).
@@ -57,20 +60,47 @@ if [[ $WHAT == cli ]]; then
   BIG=${BIG:-/work/big/pretzel_1.66M.off}
   [[ -s $BIG ]] || bench/make_big_mesh.sh "$BUILD/bin/periodmatrix" "$BIG"
   read -r -a bins <<<"${CLI_BINS:-$BUILD/bin/periodmatrix}"
-  declare -A wall cpu rss
+  declare -A wall cpu rss faults
+  echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
   for ((i = 0; i < RUNS; i++)); do
     for b in "${bins[@]}"; do
-      out=$( { /usr/bin/time -f "%e %U %S %M" "$b" topology "$BIG" --json >/dev/null; } 2>&1 | tail -1)
-      read -r w u s m <<<"$out"
+      out=$( { /usr/bin/time -f "%e %U %S %M %R" "$b" topology "$BIG" --json >/dev/null; } 2>&1 | tail -1)
+      read -r w u s m r <<<"$out"
       c=$(echo "$u + $s" | bc -l)
       [[ -z ${wall[$b]:-} ]] || (( $(echo "$w < ${wall[$b]}" | bc -l) )) && wall[$b]=$w
       [[ -z ${cpu[$b]:-} ]] || (( $(echo "$c < ${cpu[$b]}" | bc -l) )) && cpu[$b]=$c
       [[ -z ${rss[$b]:-} ]] || (( m > ${rss[$b]} )) && rss[$b]=$m
+      faults[$b]=$r
     done
   done
-  echo "| binary | min wall s | min CPU s (user + sys) | peak RSS MiB |"
-  echo "|---|---|---|---|"
-  for b in "${bins[@]}"; do printf '| %s | %s | %s | %.0f |\n' "$b" "${wall[$b]}" "${cpu[$b]}" "$(echo "${rss[$b]} / 1024" | bc -l)"; done
+  echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo
+  echo "| binary | min wall s | min CPU s (user + sys) | peak RSS MiB | minor page faults |"
+  echo "|---|---|---|---|---|"
+  for b in "${bins[@]}"; do
+    printf '| %s | %s | %s | %.0f | %s |\n' "$b" "${wall[$b]}" "${cpu[$b]}" "$(echo "${rss[$b]} / 1024" | bc -l)" "${faults[$b]}"
+  done
+  # stages, from the bench driver of each binary's build (skipped when it is not built)
+  declare -A stage
+  for ((i = 0; i < RUNS; i++)); do
+    for b in "${bins[@]}"; do
+      drv=$(dirname "$b")/../bench/bench_io_topology
+      [[ -x $drv ]] && stage[$b]+="$("$drv" measure "$BIG")"$'\n'
+    done
+  done
+  echo
+  echo "| binary | read | load (read + validate + complex) | homology | basis (with dual cochains) | peak RSS MiB |"
+  echo "|---|---|---|---|---|---|"
+  for b in "${bins[@]}"; do
+    [[ -n ${stage[$b]:-} ]] || continue
+    m=$(printf '%s' "${stage[$b]}" | awk '
+      { for (k = 1; k <= NF; k++) { split($k, kv, "="); key = kv[1]; val = substr($k, length(key) + 2)
+          if (!(key in v) || (val ~ /^[0-9.]+$/ && val + 0 < v[key] + 0)) v[key] = val; if (!(key in o)) o[key] = ++n } }
+      END { for (key in v) printf "%s=%s ", key, v[key]; printf "\n" }')
+    printf '| %s | %s | %s | %s | %s | %s |\n' "$b" "$(cw read "$m")" "$(cw load "$m")" "$(cw homology "$m")" \
+      "$(cw basis "$m")" "$(field peak_mib "$m")"
+  done
+  echo "(stage cells: min CPU s / min wall s over the runs)"
   exit 0
 fi
 

@@ -240,10 +240,11 @@ void topology_counts(const Surface& s, Topology& t) {
 }
 
 /// The computed canonical basis, or the user's walks.
-SymplecticBasis closed_basis(const Surface& s, const AnalysisOptions& options) {
+SymplecticBasis closed_basis(const Surface& s, const AnalysisOptions& options, bool dual_cochains = true) {
   if (!options.cycles.empty()) return symplectic_basis_from_walks(s.complex, walks_from_vertex_lists(s, options.cycles));
   BasisOptions bo;
   bo.root_vertex = std::min(options.root_vertex, s.complex.num_vertices - 1);
+  bo.dual_cochains = dual_cochains;
   return compute_symplectic_basis(s.complex, edge_lengths(s), bo);
 }
 
@@ -552,7 +553,7 @@ void empty_methods(Analysis& a) {
 Topology topology(const Surface& s, const AnalysisOptions& options) {
   Topology t;
   topology_counts(s, t);
-  if (t.orientable && t.boundary_loops == 0 && t.genus > 0) put_cycles(t, s, closed_basis(s, options), nullptr);
+  if (t.orientable && t.boundary_loops == 0 && t.genus > 0) put_cycles(t, s, closed_basis(s, options, false), nullptr);
   return t;
 }
 

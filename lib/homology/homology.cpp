@@ -9,18 +9,6 @@
 
 namespace pm {
 
-std::vector<int> halfedge_signs(const Complex& c) {
-  std::vector<int> s(c.num_halfedges());
-  for (int h = 0; h < c.num_halfedges(); ++h) {
-    const int e = c.he_edge[h];
-    if (c.tail(h) != c.head(h))
-      s[h] = c.tail(h) == c.edge_tail(e) ? 1 : -1;
-    else
-      s[h] = c.sign(h);
-  }
-  return s;
-}
-
 SparseIntMatrix boundary_matrix_1(const Complex& c) {
   std::vector<IntTriplet> t;
   t.reserve(2 * std::size_t(c.num_edges()));
@@ -31,27 +19,20 @@ SparseIntMatrix boundary_matrix_1(const Complex& c) {
   return SparseIntMatrix::from_triplets(c.num_vertices, c.num_edges(), std::move(t));
 }
 
-SparseIntMatrix boundary_matrix_2(const Complex& c, const std::vector<int>& sign) {
-  if ((int)sign.size() != c.num_halfedges())
-    throw Error(ErrorCode::usage, "halfedge_sign must have one entry per half-edge");
-  // Column by column (face by face): the three sides sorted by edge, equal edges summed, zeros dropped.
+namespace {
+
+/// d2 column by column (face by face): the three sides sorted by edge, equal edges summed, zeros
+/// dropped. sign_of(h) gives s(h) (validated by the caller).
+template <class SignOf>
+SparseIntMatrix boundary_matrix_2_from(const Complex& c, SignOf sign_of) {
   const int F = c.num_faces();
   std::vector<std::int64_t> col_start(std::size_t(F) + 1, 0), value;
   std::vector<int> row_index;
-  row_index.reserve(sign.size());
-  value.reserve(sign.size());
+  row_index.reserve(c.he_edge.size());
+  value.reserve(c.he_edge.size());
   for (int f = 0; f < F; ++f) {
     std::pair<int, int> side[3];
-    for (int i = 0; i < 3; ++i) {
-      const int h = 3 * f + i;
-      if (sign[h] != 1 && sign[h] != -1)
-        throw Error(ErrorCode::usage, "half-edge sign must be +1 or -1", "half-edge " + std::to_string(h));
-      const int e = c.he_edge[h];
-      if (e < 0 || e >= c.num_edges()) throw Error(ErrorCode::usage, "half-edge edge index out of range");
-      if (c.tail(h) != c.head(h) && sign[h] != (c.tail(h) == c.edge_tail(e) ? 1 : -1))
-        throw Error(ErrorCode::usage, "half-edge sign contradicts its vertices", "half-edge " + std::to_string(h));
-      side[i] = {e, sign[h]};
-    }
+    for (int i = 0; i < 3; ++i) side[i] = {c.he_edge[3 * f + i], sign_of(3 * f + i)};
     if (side[1].first < side[0].first) std::swap(side[0], side[1]);
     if (side[2].first < side[1].first) std::swap(side[1], side[2]);
     if (side[1].first < side[0].first) std::swap(side[0], side[1]);
@@ -69,7 +50,41 @@ SparseIntMatrix boundary_matrix_2(const Complex& c, const std::vector<int>& sign
   return SparseIntMatrix::from_columns(c.num_edges(), F, std::move(col_start), std::move(row_index), std::move(value));
 }
 
-SparseIntMatrix boundary_matrix_2(const Complex& c) { return boundary_matrix_2(c, halfedge_signs(c)); }
+void check_edge_indices(const Complex& c) {
+  for (int e : c.he_edge)
+    if (e < 0 || e >= c.num_edges()) throw Error(ErrorCode::usage, "half-edge edge index out of range");
+}
+
+/// s(h) as halfedge_signs defines it.
+int halfedge_sign(const Complex& c, int h) {
+  return c.tail(h) != c.head(h) ? (c.tail(h) == c.edge_tail(c.he_edge[h]) ? 1 : -1) : c.sign(h);
+}
+
+}  // namespace
+
+SparseIntMatrix boundary_matrix_2(const Complex& c, const std::vector<int>& sign) {
+  if ((int)sign.size() != c.num_halfedges())
+    throw Error(ErrorCode::usage, "halfedge_sign must have one entry per half-edge");
+  check_edge_indices(c);
+  for (int h = 0; h < c.num_halfedges(); ++h) {
+    if (sign[h] != 1 && sign[h] != -1)
+      throw Error(ErrorCode::usage, "half-edge sign must be +1 or -1", "half-edge " + std::to_string(h));
+    if (c.tail(h) != c.head(h) && sign[h] != halfedge_sign(c, h))
+      throw Error(ErrorCode::usage, "half-edge sign contradicts its vertices", "half-edge " + std::to_string(h));
+  }
+  return boundary_matrix_2_from(c, [&](int h) { return sign[h]; });
+}
+
+SparseIntMatrix boundary_matrix_2(const Complex& c) {
+  check_edge_indices(c);
+  return boundary_matrix_2_from(c, [&](int h) { return halfedge_sign(c, h); });
+}
+
+std::vector<int> halfedge_signs(const Complex& c) {
+  std::vector<int> s(c.num_halfedges());
+  for (int h = 0; h < c.num_halfedges(); ++h) s[h] = halfedge_sign(c, h);
+  return s;
+}
 
 int count_components_of_1_skeleton(const Complex& c) {
   // Union-find with path halving; the root of a merged pair is the smaller index (deterministic).
@@ -80,10 +95,12 @@ int count_components_of_1_skeleton(const Complex& c) {
   return components;
 }
 
-HomologyGroups compute_homology(const Complex& c, const std::vector<int>& sign) {
+namespace {
+
+HomologyGroups homology_from_d2(const Complex& c, const SparseIntMatrix& d2) {
   // d1 needs no Smith form: rank d1 = V - #components, all invariant factors 1 (Theorem D1).
   const int r1 = c.num_vertices - count_components_of_1_skeleton(c);
-  SmithInvariants s2 = smith_invariants(boundary_matrix_2(c, sign));
+  SmithInvariants s2 = smith_invariants(d2);
   HomologyGroups g;
   g.rank_boundary_1 = r1;
   g.rank_boundary_2 = s2.rank;
@@ -92,7 +109,13 @@ HomologyGroups compute_homology(const Complex& c, const std::vector<int>& sign) 
   return g;
 }
 
-HomologyGroups compute_homology(const Complex& c) { return compute_homology(c, halfedge_signs(c)); }
+}  // namespace
+
+HomologyGroups compute_homology(const Complex& c, const std::vector<int>& sign) {
+  return homology_from_d2(c, boundary_matrix_2(c, sign));
+}
+
+HomologyGroups compute_homology(const Complex& c) { return homology_from_d2(c, boundary_matrix_2(c)); }
 
 std::vector<std::vector<std::int64_t>> homology_generators_1(const Complex& c, const std::vector<int>& sign) {
   const int E = c.num_edges();

@@ -429,10 +429,13 @@ class FillFreePeeler {
   /// Peels singletons; when none is left, zeroes one column of every closed ±1 block and peels
   /// again, until neither applies (at most kMaxRounds zeroing rounds).
   void run() {
+    // a line is queued when its count reaches 1, which happens at most once
+    row_queue_.reserve(m_);
+    col_queue_.reserve(n_);
     for (int r = 0; r < m_; ++r)
-      if (row_count_[r] == 1) queue_.push_back(code(kRow, r));
+      if (row_count_[r] == 1) row_queue_.push_back(r);
     for (int c = 0; c < n_; ++c)
-      if (col_count_[c] == 1) queue_.push_back(code(kCol, c));
+      if (col_count_[c] == 1) col_queue_.push_back(c);
     for (int round = 0;; ++round) {
       peel();
       if (round == kMaxRounds || !zero_closed_blocks()) break;
@@ -458,27 +461,26 @@ class FillFreePeeler {
  private:
   static constexpr char kLive = 0, kPivot = 1, kZeroed = 2;  // kZeroed: a column made zero
   static constexpr int kRow = 0, kCol = 1, kMaxRounds = 8;
-  static std::int64_t code(int kind, int line) { return 2 * std::int64_t(line) + kind; }
+  void push(int kind, int line) { (kind == kRow ? row_queue_ : col_queue_).push_back(line); }
 
-  void push(int kind, int line) { queue_.push_back(code(kind, line)); }
-
+  // Serves the singleton rows first in first out, then the columns, until both queues are done.
   void peel() {
-    for (; head_ < queue_.size(); ++head_) {
-      const int kind = static_cast<int>(queue_[head_] & 1), line = static_cast<int>(queue_[head_] >> 1);
-      if (kind == kRow) {
+    while (row_head_ < row_queue_.size() || col_head_ < col_queue_.size()) {
+      for (; row_head_ < row_queue_.size(); ++row_head_) {
+        const int line = row_queue_[row_head_];
         if (row_state_[line] != kLive || row_count_[line] != 1) continue;
         int t = row_start_[line];
         while (col_state_[row_col_[t]] != kLive) ++t;
         pivot_singleton_row(line, row_col_[t], a_.value(row_pos_[t]));
-      } else {
+      }
+      for (; col_head_ < col_queue_.size(); ++col_head_) {
+        const int line = col_queue_[col_head_];
         if (col_state_[line] != kLive || col_count_[line] != 1) continue;
         std::int64_t k = a_.col_start(line);
         while (row_state_[a_.row_index(k)] != kLive) ++k;
         pivot_singleton_col(a_.row_index(k), line, a_.value(k));
       }
     }
-    queue_.clear();
-    head_ = 0;
   }
 
   // Row p's only live entry is a = a_pq: R_i -= a_iq a R_p clears column q; nothing else changes.
@@ -579,8 +581,8 @@ class FillFreePeeler {
   std::vector<int> row_col_, row_pos_;    // column and CSC position of each CSR entry
   std::vector<int> row_count_, col_count_;  // live entries of each live line
   std::vector<char> row_state_, col_state_;
-  std::vector<std::int64_t> queue_;  // lines that became singletons, FIFO (2 line + kind)
-  std::size_t head_ = 0;
+  std::vector<int> row_queue_, col_queue_;  // lines that became singletons, first in first out
+  std::size_t row_head_ = 0, col_head_ = 0;
   std::vector<signed char> sign_;  // ε of zero_closed_blocks (0: not reached this round)
   std::vector<int> block_;
 };

@@ -30,9 +30,71 @@ struct VertexStar {
   explicit VertexStar(const Complex& c) : offset(c.num_vertices + 1, 0), halfedges(c.num_halfedges()) {
     for (int h = 0; h < c.num_halfedges(); ++h) ++offset[c.tail(h) + 1];
     for (int v = 0; v < c.num_vertices; ++v) offset[v + 1] += offset[v];
-    std::vector<int> fill(offset.begin(), offset.end() - 1);
-    for (int h = 0; h < c.num_halfedges(); ++h) halfedges[fill[c.tail(h)]++] = h;
+    for (int h = 0; h < c.num_halfedges(); ++h) halfedges[offset[c.tail(h)]++] = h;  // offset[v]: end of v
+    for (int v = c.num_vertices; v > 0; --v) offset[v] = offset[v - 1];
+    offset[0] = 0;
   }
+};
+
+/// Binary min-heap of vertices ordered by (dist[v], v), with decrease-key: each vertex is in it
+/// at most once, at its current distance.
+class VertexHeap {
+ public:
+  VertexHeap(const std::vector<double>& dist, int num_vertices) : dist_(dist), pos_(num_vertices, -1) {}
+  bool empty() const { return heap_.empty(); }
+  /// Inserts v, or restores the order after dist[v] decreased.
+  void update(int v) {
+    if (pos_[v] < 0) {
+      pos_[v] = static_cast<int>(heap_.size());
+      heap_.push_back(v);
+    }
+    sift_up(pos_[v]);
+  }
+  int pop() {
+    const int top = heap_.front();
+    pos_[top] = -1;
+    const int last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_[0] = last;
+      pos_[last] = 0;
+      sift_down(0);
+    }
+    return top;
+  }
+
+ private:
+  bool before(int a, int b) const { return dist_[a] < dist_[b] || (dist_[a] == dist_[b] && a < b); }
+  void place(int i, int v) {
+    heap_[i] = v;
+    pos_[v] = i;
+  }
+  void sift_up(int i) {
+    const int v = heap_[i];
+    while (i > 0) {
+      const int parent = (i - 1) / 2;
+      if (!before(v, heap_[parent])) break;
+      place(i, heap_[parent]);
+      i = parent;
+    }
+    place(i, v);
+  }
+  void sift_down(int i) {
+    const int v = heap_[i], n = static_cast<int>(heap_.size());
+    for (;;) {
+      int child = 2 * i + 1;
+      if (child >= n) break;
+      if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
+      if (!before(heap_[child], v)) break;
+      place(i, heap_[child]);
+      i = child;
+    }
+    place(i, v);
+  }
+
+  const std::vector<double>& dist_;
+  std::vector<int> pos_;   // index in heap_, or -1
+  std::vector<int> heap_;
 };
 
 int genus_of(const Complex& c) {
@@ -155,15 +217,15 @@ GeneratorSystem greedy_generators(const Complex& c, const std::vector<double>& l
   TreeCotree t;
   t.root_vertex = root;
   t.parent_halfedge.assign(V, -1);
+  // The vertex popped next is the unfinished one with the least (dist, index), as with a lazy
+  // priority queue of (dist, vertex) pairs; the indexed heap holds each vertex once.
   std::vector<char> done(V, 0);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  VertexHeap queue(dist, V);
   dist[root] = 0;
-  queue.emplace(0.0, root);
+  queue.update(root);
   while (!queue.empty()) {
-    auto [d, u] = queue.top();
-    queue.pop();
-    if (done[u]) continue;
+    const int u = queue.pop();
+    const double d = dist[u];
     done[u] = 1;
     for (int k = star.offset[u]; k < star.offset[u + 1]; ++k) {
       int h = star.halfedges[k], v = c.head(h);
@@ -172,7 +234,7 @@ GeneratorSystem greedy_generators(const Complex& c, const std::vector<double>& l
       if (nd < dist[v]) {
         dist[v] = nd;
         t.parent_halfedge[v] = h;
-        queue.emplace(nd, v);
+        queue.update(v);
       }
     }
   }
@@ -181,6 +243,7 @@ GeneratorSystem greedy_generators(const Complex& c, const std::vector<double>& l
     if (t.parent_halfedge[v] >= 0) in_tree[c.he_edge[t.parent_halfedge[v]]] = 1;
   // Maximum-weight spanning tree of the dual graph on the edges not in T (Kruskal).
   std::vector<std::pair<double, int>> candidates;  // (loop length, edge)
+  candidates.reserve(std::max(0, E - V + 1));
   for (int e = 0; e < E; ++e)
     if (!in_tree[e]) candidates.emplace_back(dist[c.edge_tail(e)] + len[e] + dist[c.edge_head(e)], e);
   std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {

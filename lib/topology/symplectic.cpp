@@ -236,6 +236,7 @@ SymplecticBasis compute_symplectic_basis(const Complex& c, const std::vector<dou
   out.intersection = detail::intersection_matrix_unchecked(c, out.cycles);
   IntRowMatrix J = symplectic_j(sys.genus);
   if (out.intersection != J) throw Error(ErrorCode::internal, "output cycles: intersection matrix != J");
+  if (!options.dual_cochains) return out;
   IntRowMatrix Jinv(n, std::vector<std::int64_t>(n, 0));  // J⁻¹ = -J
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) Jinv[i][j] = -J[i][j];

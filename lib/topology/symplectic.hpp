@@ -16,6 +16,7 @@ namespace pm {
 
 struct BasisOptions {
   int root_vertex = 0;  ///< base point of the greedy loops
+  bool dual_cochains = true;  ///< false: dual_cochains stays empty (topology only; cycles and J checked as always)
 };
 
 struct SymplecticBasis {

@@ -4,7 +4,11 @@
 
 #include <chrono>
 #include <ctime>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <numeric>
+#include <queue>
 
 #include "test_surfaces.hpp"
 #include "topology/generators.hpp"
@@ -77,6 +81,72 @@ void check_canonical_basis(const Complex& c, const SymplecticBasis& B, int genus
   for (int i = 0; i < 2 * genus; ++i)
     for (int j = 0; j < 2 * genus; ++j) CHECK(wedge_integral(c, eta[i], eta[j]) == Rational(J[i][j]));
   check_kronecker_system(c, B.cycles, B.dual_cochains);
+}
+
+/// The greedy loops by the textbook route, written independently of generators.cpp: Dijkstra with
+/// a lazy priority queue of (distance, vertex) pairs over the half-edges in index order (parent
+/// replaced only on a strictly shorter distance), Kruskal on the dual graph by decreasing loop
+/// length (ties by edge index), loops = path(root, tail e) + e + path(head e, root).
+std::vector<Walk> reference_greedy_loops(const Complex& c, const std::vector<double>& len, int root) {
+  const int V = c.num_vertices, E = c.num_edges();
+  std::vector<std::vector<int>> out(V);  // outgoing half-edges, increasing
+  for (int h = 0; h < c.num_halfedges(); ++h) out[c.tail(h)].push_back(h);
+  std::vector<double> dist(V, INFINITY);
+  std::vector<int> parent(V, -1);
+  std::vector<char> done(V, 0);
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> queue;
+  dist[root] = 0;
+  queue.emplace(0.0, root);
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (done[u]) continue;
+    done[u] = 1;
+    for (int h : out[u]) {
+      if (done[c.head(h)]) continue;
+      const double nd = d + len[c.he_edge[h]];
+      if (nd < dist[c.head(h)]) {
+        dist[c.head(h)] = nd;
+        parent[c.head(h)] = h;
+        queue.emplace(nd, c.head(h));
+      }
+    }
+  }
+  std::vector<char> in_tree(E, 0);
+  for (int v = 0; v < V; ++v)
+    if (parent[v] >= 0) in_tree[c.he_edge[parent[v]]] = 1;
+  std::vector<std::pair<double, int>> order;
+  for (int e = 0; e < E; ++e)
+    if (!in_tree[e]) order.emplace_back(-(dist[c.edge_tail(e)] + len[e] + dist[c.edge_head(e)]), e);
+  std::sort(order.begin(), order.end());
+  std::vector<int> face_set(c.num_faces());
+  std::iota(face_set.begin(), face_set.end(), 0);
+  auto find = [&](int f) {
+    while (face_set[f] != f) f = face_set[f];
+    return f;
+  };
+  std::vector<char> generator(E, 0);
+  for (auto [w, e] : order) {
+    const int a = find(Complex::face(c.edge_halfedge[e])), b = find(Complex::face(c.he_twin[c.edge_halfedge[e]]));
+    if (a == b) generator[e] = 1;
+    else face_set[std::max(a, b)] = std::min(a, b);
+  }
+  auto path_from_root = [&](int v) {
+    Walk p;
+    for (; v != root; v = c.tail(parent[v])) p.push_back({c.he_edge[parent[v]], c.sign(parent[v])});
+    std::reverse(p.begin(), p.end());
+    return p;
+  };
+  std::vector<Walk> loops;
+  for (int e = 0; e < E; ++e) {
+    if (!generator[e]) continue;
+    Walk loop = path_from_root(c.edge_tail(e));
+    loop.push_back({e, 1});
+    const Walk back = reversed_walk(path_from_root(c.edge_head(e)));
+    loop.insert(loop.end(), back.begin(), back.end());
+    loops.push_back(loop);
+  }
+  return loops;
 }
 
 }  // namespace
@@ -266,4 +336,28 @@ TEST_CASE("timing: ~1M-face genus-2 polycube surface") {
   MESSAGE("polycube genus 2: F = " << s.complex.num_faces() << ", basis in " << ms << " ms wall, " << cpu_ms
                                    << " ms cpu, total cycle length " << length);
   CHECK(B.intersection == symplectic_j(2));
+}
+
+TEST_CASE("greedy loops: the indexed-heap Dijkstra and Kruskal give the textbook lazy-queue loops, ties included") {
+  std::vector<TestSurface> surfaces;
+  surfaces.push_back(torus_grid(7, 6));
+  surfaces.push_back(polycube_genus(2, 2));
+  surfaces.push_back(polycube_genus(3, 1));
+  for (const TestSurface& s : surfaces) {
+    const std::vector<double> unit(s.complex.num_edges(), 1.0);  // many tied distances
+    for (const auto* len : {&s.lengths, &unit})
+      for (int root : {0, s.complex.num_vertices / 2}) {
+        const GeneratorSystem sys = greedy_generators(s.complex, *len, root, false);
+        CHECK(sys.loops == reference_greedy_loops(s.complex, *len, root));
+      }
+    // the topology route skips the dual cochains and nothing else
+    const SymplecticBasis with = compute_symplectic_basis(s.complex, s.lengths);
+    BasisOptions no_duals;
+    no_duals.dual_cochains = false;
+    const SymplecticBasis without = compute_symplectic_basis(s.complex, s.lengths, no_duals);
+    CHECK(without.cycles == with.cycles);
+    CHECK(without.intersection == with.intersection);
+    CHECK(without.dual_cochains.empty());
+    CHECK(with.dual_cochains.size() == with.cycles.size());
+  }
 }
