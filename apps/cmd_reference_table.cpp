@@ -20,7 +20,6 @@
 #include <periodmatrix/periodmatrix.hpp>
 
 #include "extrapolate/extrapolate.hpp"
-#include "json_value.hpp"
 
 namespace pm::cli {
 namespace {
@@ -158,22 +157,6 @@ Surface regenerate(const Command& c, const std::string& tmp) {
 }
 
 
-JsonValue text_json(const PeriodMatrixText& t) {
-  auto part = [](const std::vector<std::vector<std::string>>& x) {
-    JsonValue rows = JsonValue::make_array();
-    for (const auto& r : x) {
-      JsonValue row = JsonValue::make_array();
-      for (const auto& v : r) row.push_back(JsonValue::make_string(v));
-      rows.push_back(row);
-    }
-    return rows;
-  };
-  JsonValue o = JsonValue::make_object();
-  o.set("re", part(t.re));
-  o.set("im", part(t.im));
-  return o;
-}
-
 PeriodMatrixText to_text(const ComplexMatrix<Mpfr>& m, int digits) {
   PeriodMatrixText t;
   for (int i = 0; i < m.rows(); ++i) {
@@ -199,7 +182,7 @@ Mpfr max_diff(const ComplexMatrix<Mpfr>& a, const ComplexMatrix<Mpfr>& b) {
 }
 
 /// Exact matrix of an entry (Mpfr at the current precision), or 0x0.
-ComplexMatrix<Mpfr> exact_matrix(const Exact& e, const JsonValue* sage) {
+ComplexMatrix<Mpfr> exact_matrix(const Exact& e, const std::vector<ReferenceCurve>& sage) {
   ComplexMatrix<Mpfr> m;
   if (e.kind == "tau") {
     m.re = RealMatrix<Mpfr>(1, 1);
@@ -208,8 +191,10 @@ ComplexMatrix<Mpfr> exact_matrix(const Exact& e, const JsonValue* sage) {
     if (e.formula.rfind("inv_sqrt:", 0) == 0) m.im(0, 0) = Mpfr(1) / sqrt_s(parse_scalar<Mpfr>(e.formula.substr(9)));
     else if (e.formula == "log2_over_pi") m.im(0, 0) = boost::multiprecision::log(Mpfr(2)) / boost::multiprecision::acos(Mpfr(-1));
     else m.im(0, 0) = parse_scalar<Mpfr>(e.formula.substr(8));
-  } else if (e.kind == "sage" && sage) {
-    m = period_matrix_from_text<Mpfr>(read_period_matrix_json(sage->at("curves").at(e.formula).at("riemann_matrix")));
+  } else if (e.kind == "sage") {
+    auto curve = std::find_if(sage.begin(), sage.end(), [&](const ReferenceCurve& c) { return c.name == e.formula; });
+    if (curve == sage.end()) throw Error(ErrorCode::bad_token, "missing curve in the SageMath reference file", "$.curves." + e.formula);
+    m = period_matrix_from_text<Mpfr>(curve->riemann_matrix);
   }
   return m;
 }
@@ -263,9 +248,9 @@ std::string tmp_dir() {
 int write_table(const CmdArgs& a) {
   const std::string dir = a.get("--write");
   const std::string sage_path = a.get("--sage", "../shared/reference/riemann_matrices.json");
-  JsonValue sage = read_json_file(sage_path);
+  const std::vector<ReferenceCurve> sage = read_reference_curves(sage_path);
   const std::string tmp = tmp_dir();
-  JsonValue entries = JsonValue::make_array();
+  ReferenceTable doc;
   std::ostringstream md;
   md << "# Reference period matrices (periodmatrix-reference/1)\n\n"
         "Written by `periodmatrix reference --write reference`; checked by `periodmatrix reference --check` (which\n"
@@ -287,66 +272,50 @@ int write_table(const CmdArgs& a) {
     set_mpfr_precision_bits(320);
     auto m256 = period_matrix_from_text<Mpfr>(d256), m320 = period_matrix_from_text<Mpfr>(d320);
     const int digits = std::max(0, agreeing_digits(m256, m320) - 1);
-    JsonValue o = JsonValue::make_object();
-    o.set("id", JsonValue::make_string(e.id));
-    o.set("description", JsonValue::make_string(e.description));
-    o.set("genus", JsonValue::make_number((long long)m256.rows()));
-    JsonValue cmd = JsonValue::make_array();
-    for (const auto& x : e.command) cmd.push_back(JsonValue::make_string(x));
-    o.set("command", cmd);
-    o.set("command_text", JsonValue::make_string(command_text(e.command) + " -o FILE"));
-    o.set("faces", JsonValue::make_number((long long)s.complex.num_faces()));
-    JsonValue disc = JsonValue::make_object();
-    disc.set("precision_bits", JsonValue::make_number(256LL));
-    disc.set("verified_digits", JsonValue::make_number((long long)digits));
-    disc.set("period_matrix", text_json(d256));
-    o.set("discrete", disc);
-    ComplexMatrix<Mpfr> exact = exact_matrix(e.exact, &sage);
+    ReferenceTableEntry o;
+    o.id = e.id;
+    o.description = e.description;
+    o.genus = static_cast<int>(m256.rows());
+    o.command = e.command;
+    o.command_text = command_text(e.command) + " -o FILE";
+    o.faces = static_cast<long long>(s.complex.num_faces());
+    o.precision_bits = 256;
+    o.verified_digits = digits;
+    o.discrete = d256;
+    ComplexMatrix<Mpfr> exact = exact_matrix(e.exact, sage);
     std::string lim_est = "–", rho_lim = "–", rho_disc = "–";
     if (!e.family.empty()) {
       Limit L = compute_limit(e, tmp);
       set_mpfr_precision_bits(128);
-      JsonValue lim = JsonValue::make_object();
-      JsonValue fam = JsonValue::make_array();
-      for (const auto& c : e.family) {
-        JsonValue cc = JsonValue::make_array();
-        for (const auto& x : c) cc.push_back(JsonValue::make_string(x));
-        fam.push_back(cc);
-      }
-      lim.set("family", fam);
-      JsonValue fa = JsonValue::make_array();
-      for (long long f : L.faces) fa.push_back(JsonValue::make_number(f));
-      lim.set("faces", fa);
-      JsonValue ords = JsonValue::make_array();
-      for (double p : L.result.orders) ords.push_back(JsonValue::make_number(std::to_string((int)p)));
-      lim.set("orders", ords);
-      lim.set("period_matrix", text_json(to_text(L.result.omega, 20)));
-      lim.set("error_estimate", JsonValue::make_string(to_decimal(L.result.error_estimate, 3)));
-      lim.set("reliable", JsonValue::make_bool(L.result.reliable));
-      JsonValue w = JsonValue::make_array();
-      for (const auto& x : L.result.warnings) w.push_back(JsonValue::make_string(x));
-      lim.set("warnings", w);
+      ReferenceTableEntry::Limit lim;
+      lim.family = e.family;
+      lim.faces = L.faces;
+      for (double p : L.result.orders) lim.orders.push_back(static_cast<int>(p));
+      lim.period_matrix = to_text(L.result.omega, 20);
+      lim.error_estimate = to_decimal(L.result.error_estimate, 3);
+      lim.reliable = L.result.reliable;
+      lim.warnings = L.result.warnings;
       lim_est = to_decimal(L.result.error_estimate, 2) + (L.result.reliable ? "" : " (flagged)");
       if (exact.rows() > 0) {
         Mpfr err = aligned_error(exact, L.result.omega);
-        lim.set("error_vs_exact", JsonValue::make_string(to_decimal(err, 3)));
+        lim.error_vs_exact = to_decimal(err, 3);
         rho_lim = to_decimal(err, 2);
       }
-      o.set("limit", lim);
+      o.limit = std::move(lim);
     }
     if (exact.rows() > 0) {
       set_mpfr_precision_bits(320);
-      exact = exact_matrix(e.exact, &sage);
-      JsonValue ex = JsonValue::make_object();
-      ex.set("source", JsonValue::make_string(e.exact.source));
-      ex.set("period_matrix", text_json(to_text(exact, e.exact.kind == "sage" ? 40 : 60)));
-      o.set("exact", ex);
+      exact = exact_matrix(e.exact, sage);
+      ReferenceTableEntry::Exact ex;
+      ex.source = e.exact.source;
+      ex.period_matrix = to_text(exact, e.exact.kind == "sage" ? 40 : 60);
       CompareOptions co;
       co.search_radius = 0.5;
       rho_disc = to_decimal(compare_period_matrices<Mpfr>(exact, m256, Mpfr(0.5), co).distance, 2);
-      o.set("distance_discrete_exact", JsonValue::make_string(rho_disc));
+      ex.distance_discrete_exact = rho_disc;
+      o.exact = std::move(ex);
     }
-    entries.push_back(o);
+    doc.entries.push_back(std::move(o));
     md << "| `" << e.id << "` | " << m256.rows() << " | " << s.complex.num_faces() << " | " << digits << " | " << lim_est << " | "
        << rho_lim << " | " << rho_disc << " | " << (e.exact.kind.empty() ? "–" : e.exact.source) << " |\n";
     commands << "* `" << e.id << "`: " << e.description << ". Mesh: `" << command_text(e.command) << " -o FILE`";
@@ -354,12 +323,9 @@ int write_table(const CmdArgs& a) {
     commands << ".\n";
   }
   std::filesystem::remove_all(tmp);
-  JsonValue doc = JsonValue::make_object();
-  doc.set("schema", JsonValue::make_string("periodmatrix-reference/1"));
-  doc.set("conventions", JsonValue::make_string("Omega_ij = integral over b_i of phi_j, integral over a_i of phi_j = delta_ij; a_i . b_j = delta_ij; each matrix in the basis periodmatrix computes for its mesh (discrete) or the family's finest level (limit); compare across bases with periodmatrix compare"));
-  doc.set("entries", entries);
+  doc.conventions = "Omega_ij = integral over b_i of phi_j, integral over a_i of phi_j = delta_ij; a_i . b_j = delta_ij; each matrix in the basis periodmatrix computes for its mesh (discrete) or the family's finest level (limit); compare across bases with periodmatrix compare";
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "/reference.json") << write_json(doc) << "\n";
+  std::ofstream(dir + "/reference.json") << to_json(doc) << "\n";
   md << "\nCommands (a `--level k` entry means: the k-th file of that `--levels` family):\n\n" << commands.str();
   std::ofstream(dir + "/README.md") << md.str();
   std::cerr << "periodmatrix: wrote " << dir << "/reference.json and README.md\n";
@@ -369,50 +335,48 @@ int write_table(const CmdArgs& a) {
 int check_table(const CmdArgs& a) {
   const std::string path = a.get("--file", "reference/reference.json");
   const long long max_faces = a.integer("--max-faces", 1LL << 40);
-  JsonValue doc = read_json_file(path);
+  const ReferenceTable doc = read_reference_table(path);
   const std::string tmp = tmp_dir();
   int failures = 0, checked = 0;
   const std::vector<Entry> defs = table();
-  for (const auto& je : doc.at("entries").as_array()) {
-    const std::string id = je.at("id").as_string();
-    Command cmd;
-    for (const auto& x : je.at("command").as_array()) cmd.push_back(x.as_string());
+  for (const ReferenceTableEntry& je : doc.entries) {
+    const std::string& id = je.id;
     const Entry* def = nullptr;
     for (const auto& d : defs)
       if (d.id == id) def = &d;
-    if (std::stoll(je.at("faces").number_text()) > max_faces) {
-      std::cout << "skip " << id << " (" << je.at("faces").number_text() << " faces)\n";
+    if (je.faces > max_faces) {
+      std::cout << "skip " << id << " (" << je.faces << " faces)\n";
       continue;
     }
-    Surface s = regenerate(cmd, tmp);
-    bool ok = s.complex.num_faces() == std::stoll(je.at("faces").number_text());
+    Surface s = regenerate(je.command, tmp);
+    bool ok = static_cast<long long>(s.complex.num_faces()) == je.faces;
     PeriodMatrixText t = period_matrix_text(s, "256");
     set_mpfr_precision_bits(256);
     auto now = period_matrix_from_text<Mpfr>(t);
-    auto stored = period_matrix_from_text<Mpfr>(read_period_matrix_json(je.at("discrete")));
-    const int digits = (int)std::stoll(je.at("discrete").at("verified_digits").number_text());
+    auto stored = period_matrix_from_text<Mpfr>(je.discrete);
+    const int digits = je.verified_digits;
     const int have = agreeing_digits(now, stored);
     ok = ok && now.rows() == stored.rows() && have >= digits;
     std::cout << (ok ? "ok   " : "FAIL ") << id << ": discrete Omega at 256 bits, " << digits << " digits claimed, " << have << " agree\n";
     failures += !ok;
     ++checked;
-    const JsonValue* lim = je.find("limit");
-    if (lim && def && !def->family.empty()) {
+    if (je.limit && def && !def->family.empty()) {
+      const ReferenceTableEntry::Limit& lim = *je.limit;
       long long finest = 0;
-      for (const auto& f : lim->at("faces").as_array()) finest = std::max(finest, std::stoll(f.number_text()));
+      for (long long f : lim.faces) finest = std::max(finest, f);
       if (finest > max_faces) {
         std::cout << "skip " << id << ": limit (finest level " << finest << " faces)\n";
         continue;
       }
       Limit L = compute_limit(*def, tmp);
       set_mpfr_precision_bits(128);
-      auto stored_lim = period_matrix_from_text<Mpfr>(read_period_matrix_json(*lim));
-      Mpfr est = parse_scalar<Mpfr>(lim->at("error_estimate").as_string());
+      auto stored_lim = period_matrix_from_text<Mpfr>(lim.period_matrix);
+      Mpfr est = parse_scalar<Mpfr>(lim.error_estimate);
       Mpfr diff = max_diff(L.result.omega, stored_lim);
       bool lok = diff <= est;
       std::string vs;
-      if (const JsonValue* ex = je.find("exact")) {
-        auto exact = period_matrix_from_text<Mpfr>(read_period_matrix_json(*ex));
+      if (je.exact) {
+        auto exact = period_matrix_from_text<Mpfr>(je.exact->period_matrix);
         Mpfr err = aligned_error(exact, stored_lim);
         lok = lok && err <= est;
         vs = ", error against the exact value " + to_decimal(err, 2);

@@ -665,6 +665,162 @@ std::vector<ReferenceCurve> read_reference_curves(const std::string& path) {
   return out;
 }
 
+namespace {
+
+Json text_re_im(const PeriodMatrixText& t) {
+  Json j = Json::object();
+  j["re"] = text_rows(t.re);
+  j["im"] = text_rows(t.im);
+  return j;
+}
+
+/// The member `key` of the object `o` (at JSON path `at`), or Error(bad_token, ..., "<file> <at>.<key>").
+const Json& required(const Json& o, const char* key, const std::string& file, const std::string& at) {
+  const Json* v = member(o, key);
+  if (!v) throw Error(ErrorCode::bad_token, std::string("missing \"") + key + "\"", file + " " + at);
+  return *v;
+}
+
+std::string string_of(const Json& o, const char* key, const std::string& file, const std::string& at) {
+  const Json& v = required(o, key, file, at);
+  if (!v.is_string()) throw Error(ErrorCode::bad_token, "expected a string", file + " " + at + "." + key);
+  return v.get<std::string>();
+}
+
+long long integer_of(const Json& v, const std::string& file, const std::string& at) {
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<std::uint64_t>() > INT32_MAX) ||
+      (!v.is_number_unsigned() && (v.get<std::int64_t>() < INT32_MIN || v.get<std::int64_t>() > INT32_MAX)))
+    throw Error(ErrorCode::bad_token, "expected an integer of at most 31 bits", file + " " + at);
+  return v.get<long long>();
+}
+
+template <class T, class Read>
+std::vector<T> array_of(const Json& v, const std::string& file, const std::string& at, Read read) {
+  if (!v.is_array()) throw Error(ErrorCode::bad_token, "expected an array", file + " " + at);
+  std::vector<T> out;
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(read(v[i], at + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+std::vector<std::string> strings_of(const Json& v, const std::string& file, const std::string& at) {
+  return array_of<std::string>(v, file, at, [&](const Json& x, const std::string& p) {
+    if (!x.is_string()) throw Error(ErrorCode::bad_token, "expected a string", file + " " + p);
+    return x.get<std::string>();
+  });
+}
+
+PeriodMatrixText matrix_of(const Json& o, const std::string& file, const std::string& at) {
+  try {
+    return read_re_im(required(o, "period_matrix", file, at), at + ".period_matrix");
+  } catch (const Error& e) {
+    if (e.element().rfind(file + " ", 0) == 0) throw;
+    throw Error(e.code(), e.message(), file + " " + e.element());
+  }
+}
+
+ReferenceTableEntry reference_entry(const Json& e, const std::string& file, const std::string& at) {
+  ReferenceTableEntry r;
+  r.id = string_of(e, "id", file, at);
+  r.description = string_of(e, "description", file, at);
+  r.genus = static_cast<int>(integer_of(required(e, "genus", file, at), file, at + ".genus"));
+  r.command = strings_of(required(e, "command", file, at), file, at + ".command");
+  r.command_text = string_of(e, "command_text", file, at);
+  r.faces = integer_of(required(e, "faces", file, at), file, at + ".faces");
+  const std::string d = at + ".discrete";
+  const Json& disc = required(e, "discrete", file, at);
+  r.precision_bits = static_cast<int>(integer_of(required(disc, "precision_bits", file, d), file, d + ".precision_bits"));
+  r.verified_digits = static_cast<int>(integer_of(required(disc, "verified_digits", file, d), file, d + ".verified_digits"));
+  r.discrete = matrix_of(disc, file, d);
+  if (const Json* lim = member(e, "limit")) {
+    const std::string l = at + ".limit";
+    ReferenceTableEntry::Limit L;
+    L.family = array_of<std::vector<std::string>>(required(*lim, "family", file, l), file, l + ".family",
+                                                  [&](const Json& c, const std::string& p) { return strings_of(c, file, p); });
+    auto integers = [&](const char* key) {
+      return array_of<long long>(required(*lim, key, file, l), file, l + "." + key,
+                                 [&](const Json& x, const std::string& p) { return integer_of(x, file, p); });
+    };
+    L.faces = integers("faces");
+    L.orders = integers("orders");
+    L.period_matrix = matrix_of(*lim, file, l);
+    L.error_estimate = string_of(*lim, "error_estimate", file, l);
+    const Json& reliable = required(*lim, "reliable", file, l);
+    if (!reliable.is_boolean()) throw Error(ErrorCode::bad_token, "expected true or false", file + " " + l + ".reliable");
+    L.reliable = reliable.get<bool>();
+    L.warnings = strings_of(required(*lim, "warnings", file, l), file, l + ".warnings");
+    if (member(*lim, "error_vs_exact")) L.error_vs_exact = string_of(*lim, "error_vs_exact", file, l);
+    r.limit = std::move(L);
+  }
+  if (const Json* ex = member(e, "exact")) {
+    const std::string x = at + ".exact";
+    ReferenceTableEntry::Exact X;
+    X.source = string_of(*ex, "source", file, x);
+    X.period_matrix = matrix_of(*ex, file, x);
+    if (member(e, "distance_discrete_exact")) X.distance_discrete_exact = string_of(e, "distance_discrete_exact", file, at);
+    r.exact = std::move(X);
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string to_json(const ReferenceTable& table) {
+  Json entries = Json::array();
+  for (const ReferenceTableEntry& e : table.entries) {
+    Json o = Json::object();
+    o["id"] = e.id;
+    o["description"] = e.description;
+    o["genus"] = e.genus;
+    o["command"] = Json(e.command);
+    o["command_text"] = e.command_text;
+    o["faces"] = e.faces;
+    Json disc = Json::object();
+    disc["precision_bits"] = e.precision_bits;
+    disc["verified_digits"] = e.verified_digits;
+    disc["period_matrix"] = text_re_im(e.discrete);
+    o["discrete"] = std::move(disc);
+    if (e.limit) {
+      const ReferenceTableEntry::Limit& L = *e.limit;
+      Json lim = Json::object();
+      lim["family"] = Json(L.family);
+      lim["faces"] = Json(L.faces);
+      lim["orders"] = Json(L.orders);
+      lim["period_matrix"] = text_re_im(L.period_matrix);
+      lim["error_estimate"] = L.error_estimate;
+      lim["reliable"] = L.reliable;
+      lim["warnings"] = Json(L.warnings);
+      if (!L.error_vs_exact.empty()) lim["error_vs_exact"] = L.error_vs_exact;
+      o["limit"] = std::move(lim);
+    }
+    if (e.exact) {
+      Json ex = Json::object();
+      ex["source"] = e.exact->source;
+      ex["period_matrix"] = text_re_im(e.exact->period_matrix);
+      o["exact"] = std::move(ex);
+      if (!e.exact->distance_discrete_exact.empty()) o["distance_discrete_exact"] = e.exact->distance_discrete_exact;
+    }
+    entries.push_back(std::move(o));
+  }
+  Json doc = Json::object();
+  doc["schema"] = kReferenceSchemaVersion;
+  doc["conventions"] = table.conventions;
+  doc["entries"] = std::move(entries);
+  return print(doc);
+}
+
+ReferenceTable read_reference_table(const std::string& path) {
+  Json doc = parse_file(path, JsonLimits{});
+  if (!doc.is_object()) throw Error(ErrorCode::bad_token, "expected a JSON object", path + " $");
+  if (string_of(doc, "schema", path, "$") != kReferenceSchemaVersion)
+    throw Error(ErrorCode::bad_token, std::string("not a reference table (schema ") + kReferenceSchemaVersion + ")",
+                path + " $.schema");
+  ReferenceTable t;
+  t.conventions = string_of(doc, "conventions", path, "$");
+  t.entries = array_of<ReferenceTableEntry>(required(doc, "entries", path, "$"), path, "$.entries",
+                                            [&](const Json& e, const std::string& at) { return reference_entry(e, path, at); });
+  return t;
+}
+
 #define PM_X(T) template std::string to_json<T>(const CompareResult<T>&, int);
 PM_INSTANTIATE_FLOAT_SCALARS(PM_X)
 #undef PM_X

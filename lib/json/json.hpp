@@ -3,6 +3,7 @@
 // library). Schema "periodmatrix/1", README.md "Reading the output". Numbers at the working
 // precision are decimal strings; bare numbers read from input keep their source text.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,5 +71,48 @@ struct ReferenceCurve {
   std::string j_invariant_exact;  ///< decimal text, or empty
 };
 std::vector<ReferenceCurve> read_reference_curves(const std::string& path);
+
+/// The published reference table (reference/reference.json), written by `periodmatrix reference
+/// --write` and read back by `reference --check`. Matrices are decimal text, kept digit for digit.
+inline constexpr const char* kReferenceSchemaVersion = "periodmatrix-reference/1";
+struct ReferenceTableEntry {
+  std::string id, description;
+  int genus = 0;
+  std::vector<std::string> command;  ///< generate ... (without -o)
+  std::string command_text;
+  long long faces = 0;
+  int precision_bits = 0;   ///< "discrete": the mesh's period matrix at this precision
+  int verified_digits = 0;
+  PeriodMatrixText discrete;
+  struct Limit {
+    std::vector<std::vector<std::string>> family;  ///< generate commands, coarse to fine
+    std::vector<long long> faces;
+    std::vector<long long> orders;
+    PeriodMatrixText period_matrix;
+    std::string error_estimate;
+    bool reliable = false;
+    std::vector<std::string> warnings;
+    std::string error_vs_exact;  ///< empty: no exact value
+  };
+  std::optional<Limit> limit;
+  struct Exact {
+    std::string source;
+    PeriodMatrixText period_matrix;
+    std::string distance_discrete_exact;
+  };
+  std::optional<Exact> exact;
+};
+struct ReferenceTable {
+  std::string conventions;
+  std::vector<ReferenceTableEntry> entries;
+};
+/// {"schema", "conventions", "entries": [{"id", "description", "genus", "command", "command_text",
+/// "faces", "discrete": {"precision_bits", "verified_digits", "period_matrix"}, "limit"?: {"family",
+/// "faces", "orders", "period_matrix", "error_estimate", "reliable", "warnings", "error_vs_exact"?},
+/// "exact"?: {"source", "period_matrix"}, "distance_discrete_exact"?}]}
+std::string to_json(const ReferenceTable& table);
+/// Reads what to_json(ReferenceTable) writes; Error(io) when it cannot be read, Error(bad_token,
+/// ..., "<path> <json path>") for malformed JSON, a wrong schema, or a missing or mistyped member.
+ReferenceTable read_reference_table(const std::string& path);
 
 }  // namespace pm

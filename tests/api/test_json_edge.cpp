@@ -1,6 +1,11 @@
 // The JSON edge (lib/json): reading period matrices from documents without losing a digit, strict
-// parsing with positions, and the compare result as JSON (the CLI's `compare --json`).
+// parsing with positions, the compare result as JSON (the CLI's `compare --json`), and the published
+// reference table (reference/reference.json) read and written back digit for digit.
 #include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <periodmatrix/periodmatrix.hpp>
 
@@ -89,4 +94,72 @@ TEST_CASE("compare end to end, and the result as JSON") {
   CompareResult<Float128> no = compare_period_matrix_text<Float128>(a, c, "1e-10");
   CHECK_FALSE(no.equivalent);
   CHECK(no.distance_is_lower_bound);
+}
+
+namespace {
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+/// The element of the Error thrown by read_reference_table on `text`, or "" when it reads.
+std::string reference_table_error(const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / "pm_test_reference_table.json").string();
+  std::ofstream(path, std::ios::binary) << text;
+  try {
+    (void)read_reference_table(path);
+  } catch (const Error& e) {
+    CHECK(e.code() == ErrorCode::bad_token);
+    return e.element();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("the published reference table reads and writes back byte for byte; flat tori match their exact tau") {
+  const std::string path = std::string(PM_TEST_DATA_DIR) + "/../../reference/reference.json";
+  const std::string text = file_text(path);
+  REQUIRE(!text.empty());
+  const ReferenceTable table = read_reference_table(path);
+  REQUIRE(table.entries.size() >= 2);
+  // Every digit survives: to_json of what was read is the file (which ends in one newline).
+  CHECK(to_json(table) + "\n" == text);
+  int flat = 0;
+  for (const ReferenceTableEntry& e : table.entries) {
+    CHECK(e.precision_bits == 256);
+    CHECK(static_cast<int>(e.discrete.re.size()) == e.genus);
+    if (e.id.rfind("flat-torus", 0) != 0) continue;
+    // The cotan period of a flat torus is its tau for every triangulation (proofs/flat-torus.md):
+    // the 256-bit discrete value read back agrees with the exact value to the claimed digits.
+    REQUIRE(e.exact);
+    ++flat;
+    MpfrPrecisionScope scope(256);
+    const ComplexMatrix<Mpfr> d = period_matrix_from_text<Mpfr>(e.discrete);
+    const ComplexMatrix<Mpfr> x = period_matrix_from_text<Mpfr>(e.exact->period_matrix);
+    const Mpfr err = abs(d.re(0, 0) - x.re(0, 0)) + abs(d.im(0, 0) - x.im(0, 0));
+    CHECK(e.verified_digits >= 60);
+    CHECK(err < pow(Mpfr(10), -(e.verified_digits - 1)));
+  }
+  CHECK(flat == 2);
+}
+
+TEST_CASE("read_reference_table: a wrong schema or a missing member is bad_token at its JSON path") {
+  const std::string entry = R"({"id": "t", "description": "d", "genus": 1, "command": ["generate"], "command_text": "c",
+      "faces": 2, "discrete": {"precision_bits": 256, "verified_digits": 3, "period_matrix": {"re": [["0.5"]], "im": [["1"]]}}})";
+  const std::string head = R"({"schema": "periodmatrix-reference/1", "conventions": "c", "entries": [)";
+  CHECK(reference_table_error(head + entry + "]}") == "");
+  CHECK(reference_table_error(R"({"schema": "periodmatrix/1", "conventions": "c", "entries": []})").find("$.schema") !=
+        std::string::npos);
+  std::string no_faces = entry;
+  no_faces.replace(no_faces.find("\"faces\": 2,"), 11, "");
+  CHECK(reference_table_error(head + entry + "," + no_faces + "]}").find("$.entries[1]") != std::string::npos);
+  std::string bad_digits = entry;
+  bad_digits.replace(bad_digits.find("3,"), 1, "\"3\"");
+  CHECK(reference_table_error(head + bad_digits + "]}").find("$.entries[0].discrete.verified_digits") != std::string::npos);
+  std::string bad_matrix = entry;
+  bad_matrix.replace(bad_matrix.find("[[\"0.5\"]]"), 9, "[[true]]");
+  CHECK(reference_table_error(head + bad_matrix + "]}").find("$.entries[0].discrete.period_matrix.re[0][0]") !=
+        std::string::npos);
+  CHECK(reference_table_error(head + entry).find("line") != std::string::npos);  // truncated: position
 }
