@@ -1,6 +1,8 @@
 #include "cli.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -9,54 +11,6 @@
 #include "doubling/punch.hpp"
 
 namespace pm::cli {
-
-namespace {
-const std::vector<std::string> kFlags = {"--json", "--intrinsic-delaunay", "--no-double", "--quiet",
-                                         "--triangulate", "--punch-euclidean", "--help", "--exact-input",
-                                         "--jitter-random", "--verify", "--certify", "--no-error-estimate",
-                                         "--deterministic"};
-}
-
-Args parse_args(int argc, char** argv, int first) {
-  Args a;
-  for (int i = first; i < argc; ++i) {
-    std::string s = argv[i];
-    if (s.rfind("--", 0) == 0 || (s.size() == 2 && s[0] == '-' && std::isalpha(static_cast<unsigned char>(s[1])))) {
-      if (std::find(kFlags.begin(), kFlags.end(), s) != kFlags.end()) {
-        a.options[s] = "1";
-      } else {
-        if (i + 1 >= argc) throw Error(ErrorCode::usage, "option needs a value", s);
-        a.options[s] = argv[++i];
-      }
-    } else {
-      a.positional.push_back(s);
-    }
-  }
-  return a;
-}
-
-double number_arg(const Args& a, const std::string& k, double dflt) {
-  if (!a.has(k)) return dflt;
-  try {
-    size_t pos = 0;
-    double v = std::stod(a.get(k), &pos);
-    if (pos != a.get(k).size()) throw std::invalid_argument("");
-    return v;
-  } catch (...) {
-    throw Error(ErrorCode::usage, "option needs a number", k + " " + a.get(k));
-  }
-}
-
-int int_arg(const Args& a, const std::string& k, int dflt) {
-  double v = number_arg(a, k, dflt);
-  if (v != static_cast<int>(v)) throw Error(ErrorCode::usage, "option needs an integer", k + " " + a.get(k));
-  return static_cast<int>(v);
-}
-
-void check_known(const Args& a, const std::vector<std::string>& known) {
-  for (const auto& [k, v] : a.options)
-    if (std::find(known.begin(), known.end(), k) == known.end()) throw Error(ErrorCode::usage, "unknown option", k);
-}
 
 std::vector<std::vector<std::int64_t>> read_cycles_file(const std::string& path) {
   std::ifstream in(path);
@@ -88,25 +42,27 @@ std::vector<std::vector<std::int64_t>> read_cycles_file(const std::string& path)
   return cycles;
 }
 
-std::vector<Surface> load_input(const Args& a, const std::string& path, bool allow_nonorientable) {
+std::vector<Surface> load_input(const CmdArgs& a, const std::string& path, bool allow_nonorientable) {
   LoadOptions lo;
   lo.triangulate = a.has("--triangulate");
   lo.allow_nonorientable = allow_nonorientable;
   lo.keep_decimal_text = a.has("--exact-input");  // exact input parses the decimal text
-  lo.weld_tolerance = number_arg(a, "--weld-tolerance", 0.0);
+  lo.weld_tolerance = a.number("--weld-tolerance", 0.0);
   std::vector<Surface> surfaces = load_surfaces(path, lo);
   if (a.has("--punch")) {
     if (surfaces.size() != 1) throw Error(ErrorCode::usage, "--punch needs a mesh with one component", path);
     std::vector<int> centers;
-    std::stringstream ss(a.get("--punch"));
-    std::string tok;
-    while (std::getline(ss, tok, ',')) centers.push_back(std::stoi(tok));
-    surfaces[0] = punch_holes(surfaces[0], centers, number_arg(a, "--punch-radius", 0.0), !a.has("--punch-euclidean"));
+    for (double v : a.numbers("--punch")) {
+      if (v < 0 || v != std::floor(v) || v > std::numeric_limits<int>::max())
+        throw Error(ErrorCode::usage, "--punch needs vertex indices", a.get("--punch"));
+      centers.push_back(static_cast<int>(v));
+    }
+    surfaces[0] = punch_holes(surfaces[0], centers, a.number("--punch-radius", 0.0), !a.has("--punch-euclidean"));
   }
   return surfaces;
 }
 
-AnalysisOptions analysis_options(const Args& a, std::size_t components, const std::string& input_name) {
+AnalysisOptions analysis_options(const CmdArgs& a, std::size_t components, const std::string& input_name) {
   AnalysisOptions opt;
   opt.precision = parse_precision(a.get("--precision", "double"));
   opt.intrinsic_delaunay = a.has("--intrinsic-delaunay");
@@ -115,10 +71,10 @@ AnalysisOptions analysis_options(const Args& a, std::size_t components, const st
   opt.verify = a.has("--verify");
   opt.certify = a.has("--certify");
   opt.error_estimate = !a.has("--no-error-estimate");
-  opt.exact_digits = int_arg(a, "--digits", 40);
+  opt.exact_digits = a.small_integer("--digits", 40);
   opt.solver.kind = parse_solver(a.get("--solver", "auto"));
-  opt.root_vertex = int_arg(a, "--root", 0);
-  opt.threads = int_arg(a, "--threads", 0);
+  opt.root_vertex = a.small_integer("--root", 0);
+  opt.threads = a.small_integer("--threads", 0);
   if (opt.threads < 0) throw Error(ErrorCode::usage, "--threads must be >= 0", a.get("--threads"));
   opt.deterministic = a.has("--deterministic");
   if (a.has("--cycles")) {
@@ -129,7 +85,7 @@ AnalysisOptions analysis_options(const Args& a, std::size_t components, const st
   return opt;
 }
 
-std::vector<Analysis> analyze_all(const Args& a, const std::vector<Surface>& surfaces, const AnalysisOptions& options) {
+std::vector<Analysis> analyze_all(const CmdArgs& a, const std::vector<Surface>& surfaces, const AnalysisOptions& options) {
   std::vector<Analysis> out;
   const bool quiet = a.has("--quiet");
   for (size_t i = 0; i < surfaces.size(); ++i) {

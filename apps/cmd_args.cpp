@@ -1,6 +1,8 @@
 #include "cmd_args.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -31,11 +33,19 @@ long long CmdArgs::integer(const std::string& key, long long fallback) const {
   try {
     size_t pos = 0;
     long long v = std::stoll(t, &pos, 10);
-    if (pos != t.size()) throw std::invalid_argument("");
-    return v;
+    if (pos == t.size()) return v;
+    double d = std::stod(t, &pos);  // "2.0", "1e3": integral decimals
+    if (pos == t.size() && std::nearbyint(d) == d && std::fabs(d) < 9.2e18) return static_cast<long long>(d);
   } catch (...) {
-    throw Error(ErrorCode::usage, "option needs an integer", key + " " + t);
   }
+  throw Error(ErrorCode::usage, "option needs an integer", key + " " + t);
+}
+
+int CmdArgs::small_integer(const std::string& key, int fallback) const {
+  const long long v = integer(key, fallback);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    throw Error(ErrorCode::usage, "option needs an integer", key + " " + options.at(key));
+  return static_cast<int>(v);
 }
 
 std::vector<double> CmdArgs::numbers(const std::string& key) const {

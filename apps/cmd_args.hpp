@@ -1,5 +1,5 @@
-// periodmatrix CLI: a small argument parser for the commands in apps/cmd_*.cpp, independent of
-// main.cpp's so they can be dispatched with (argc, argv) alone.
+// periodmatrix CLI: the one argument parser. Every subcommand (apps/cmd_*.cpp) declares its flags
+// and valued options and parses the arguments after its command word; typed readers check values.
 #pragma once
 #include <map>
 #include <string>
@@ -13,14 +13,17 @@ struct CmdArgs {
 
   bool has(const std::string& key) const { return options.count(key) > 0; }
   std::string get(const std::string& key, const std::string& fallback = "") const;
-  double number(const std::string& key, double fallback) const;      ///< Error(usage) if not a number
-  long long integer(const std::string& key, long long fallback) const;  ///< Error(usage) if not an integer
+  double number(const std::string& key, double fallback) const;  ///< Error(usage) if not a number
+  /// Error(usage) unless an integer ("12"; an integral decimal such as "12.0" or "1.2e1" is one too).
+  long long integer(const std::string& key, long long fallback) const;
+  /// integer() that also fits an int (Error(usage) otherwise).
+  int small_integer(const std::string& key, int fallback) const;
   /// Comma-separated numbers ("2,4,6"); Error(usage) on a bad entry or more than 64 entries.
   std::vector<double> numbers(const std::string& key) const;
 };
 
 /// Parses argv[0..argc): `flags` take no value, `valued` take the next argument; any other
-/// "--x" is Error(usage).
+/// "-x" or "--x" (but not a negative number such as "-1" or "-.5") is Error(usage, "unknown option").
 CmdArgs parse_cmd_args(int argc, char** argv, const std::vector<std::string>& flags,
                        const std::vector<std::string>& valued);
 

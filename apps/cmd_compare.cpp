@@ -8,7 +8,7 @@ namespace pm::cli {
 namespace {
 
 /// The default method's Ω of a mesh's first component, or the period matrix of a JSON result.
-PeriodMatrixText period_matrix_for(const Args& a, const std::string& path) {
+PeriodMatrixText period_matrix_for(const CmdArgs& a, const std::string& path) {
   if (path.size() > 5 && path.substr(path.size() - 5) == ".json") return read_period_matrix_file(path, 0);
   AnalysisOptions opt;
   opt.precision = parse_precision(a.get("--precision", "double"));
@@ -24,7 +24,7 @@ PeriodMatrixText period_matrix_for(const Args& a, const std::string& path) {
 }
 
 template <class T>
-int compare_at(const Args& a, const PeriodMatrixText& ta, const PeriodMatrixText& tb) {
+int compare_at(const CmdArgs& a, const PeriodMatrixText& ta, const PeriodMatrixText& tb) {
   const std::string tol = a.get("--tol", "1e-6");
   CompareResult<T> r = compare_period_matrix_text<T>(ta, tb, tol);
   if (a.has("--json")) {
@@ -46,8 +46,8 @@ int compare_at(const Args& a, const PeriodMatrixText& ta, const PeriodMatrixText
 
 }  // namespace
 
-int cmd_compare(const Args& a) {
-  check_known(a, {"--tol", "--json", "--precision", "--quiet", "--triangulate"});
+int cmd_compare(int argc, char** argv) {
+  const CmdArgs a = parse_cmd_args(argc, argv, {"--json", "--quiet", "--triangulate"}, {"--tol", "--precision"});
   if (a.positional.size() != 2) throw Error(ErrorCode::usage, "compare needs two inputs (meshes or JSON results)");
   PeriodMatrixText ta = period_matrix_for(a, a.positional[0]);
   PeriodMatrixText tb = period_matrix_for(a, a.positional[1]);

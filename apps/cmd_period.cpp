@@ -11,10 +11,12 @@ namespace pm::cli {
 
 namespace {
 
-const std::vector<std::string> kPeriodOptions = {
-    "--method", "--json", "--precision", "--solver", "--intrinsic-delaunay", "--no-double", "--cycles",
-    "--dump", "--triangulate", "--punch", "--punch-radius", "--punch-euclidean", "--root", "--quiet",
-    "--exact-input", "--verify", "--certify", "--no-error-estimate", "--digits", "--threads", "--deterministic", "--subdivide", "--weld-tolerance"};
+const std::vector<std::string> kPeriodFlags = {
+    "--json", "--intrinsic-delaunay", "--no-double", "--triangulate", "--punch-euclidean", "--quiet",
+    "--exact-input", "--verify", "--certify", "--no-error-estimate", "--deterministic"};
+const std::vector<std::string> kPeriodValued = {
+    "--method", "--precision", "--solver", "--cycles", "--dump", "--punch", "--punch-radius", "--root",
+    "--digits", "--threads", "--subdivide", "--weld-tolerance"};
 
 void write_dump(const std::string& dir, const std::string& name, const Dump& dump) {
   std::filesystem::create_directories(dir);
@@ -29,7 +31,7 @@ void write_dump(const std::string& dir, const std::string& name, const Dump& dum
   }
 }
 
-int run_period(const Args& a, const std::vector<Surface>& surfaces, const std::string& input_name) {
+int run_period(const CmdArgs& a, const std::vector<Surface>& surfaces, const std::string& input_name) {
   AnalysisOptions opt = analysis_options(a, surfaces.size(), input_name);
   std::string method = a.get("--method", "energy");
   if (method != "energy" && method != "gwy" && method != "all")
@@ -45,31 +47,31 @@ int run_period(const Args& a, const std::vector<Surface>& surfaces, const std::s
 
 }  // namespace
 
-int cmd_period(const Args& a) {
-  check_known(a, kPeriodOptions);
+int cmd_period(int argc, char** argv) {
+  const CmdArgs a = parse_cmd_args(argc, argv, kPeriodFlags, kPeriodValued);
   if (a.positional.size() != 1) throw Error(ErrorCode::usage, "period needs exactly one MESH");
   std::vector<Surface> surfaces = load_input(a, a.positional[0], false);
-  const int subdivide = int_arg(a, "--subdivide", 0);  // midpoint subdivision keeps the polyhedral metric
+  const int subdivide = a.small_integer("--subdivide", 0);  // midpoint subdivision keeps the polyhedral metric
   if (subdivide < 0 || subdivide > 6) throw Error(ErrorCode::usage, "--subdivide must be in [0, 6]");
   for (auto& s : surfaces)
     for (int k = 0; k < subdivide; ++k) s = midpoint_subdivide(s);
   return run_period(a, surfaces, a.positional[0]);
 }
 
-int cmd_default(const Args& a) {
-  check_known(a, {"--method", "--json", "--precision", "--solver", "--intrinsic-delaunay", "--quiet", "--dump",
-                  "--threads", "--deterministic"});
+int cmd_default(int argc, char** argv) {
+  const CmdArgs a = parse_cmd_args(argc, argv, {"--json", "--intrinsic-delaunay", "--quiet", "--deterministic"},
+                                   {"--method", "--precision", "--solver", "--dump", "--threads"});
   std::vector<Surface> surfaces{default_genus2_surface()};
   surfaces[0].notes.push_back("built-in genus-2 surface (periodmatrix generate default -o FILE writes it)");
   return run_period(a, surfaces, "built-in genus-2 surface");
 }
 
-int cmd_topology(const Args& a) {
-  check_known(a, {"--json", "--triangulate", "--root", "--quiet", "--cycles", "--weld-tolerance"});
+int cmd_topology(int argc, char** argv) {
+  const CmdArgs a = parse_cmd_args(argc, argv, {"--json", "--triangulate", "--quiet"}, {"--root", "--cycles", "--weld-tolerance"});
   if (a.positional.size() != 1) throw Error(ErrorCode::usage, "topology needs exactly one MESH");
   std::vector<Surface> surfaces = load_input(a, a.positional[0], true);
   AnalysisOptions opt;
-  opt.root_vertex = int_arg(a, "--root", 0);
+  opt.root_vertex = a.small_integer("--root", 0);
   if (a.has("--cycles")) opt.cycles = read_cycles_file(a.get("--cycles"));
   std::vector<Topology> comps;
   for (size_t i = 0; i < surfaces.size(); ++i) {
@@ -81,12 +83,12 @@ int cmd_topology(const Args& a) {
   return 0;
 }
 
-int cmd_validate(const Args& a) {
-  check_known(a, {"--triangulate", "--weld-tolerance"});
+int cmd_validate(int argc, char** argv) {
+  const CmdArgs a = parse_cmd_args(argc, argv, {"--triangulate"}, {"--weld-tolerance"});
   if (a.positional.size() != 1) throw Error(ErrorCode::usage, "validate needs exactly one MESH");
   LoadOptions lo;
   lo.triangulate = a.has("--triangulate");
-  lo.weld_tolerance = number_arg(a, "--weld-tolerance", 0.0);
+  lo.weld_tolerance = a.number("--weld-tolerance", 0.0);
   std::vector<Error> problems = validate_file(a.positional[0], lo);
   for (const auto& e : problems) std::cout << e.what() << "\n";
   if (problems.empty()) {

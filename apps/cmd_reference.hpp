@@ -1,5 +1,5 @@
 // periodmatrix CLI: the commands of apps/cmd_generate_family.cpp, apps/cmd_extrapolate.cpp and
-// apps/cmd_reference.cpp. Each takes the arguments after its command word(s).
+// apps/cmd_reference_table.cpp. Each takes the arguments after its command word(s).
 #pragma once
 #include <string>
 

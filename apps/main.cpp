@@ -1,6 +1,7 @@
 // periodmatrix: command-line interface on top of the typed library API (<periodmatrix/periodmatrix.hpp>).
 // See README.md for the commands and the JSON schema. A subcommand is a function
-// `int cmd_NAME(const Args&)` in apps/cmd_*.cpp, declared in apps/cli.hpp and listed in kCommands.
+// `int cmd_NAME(int argc, char** argv)` in apps/cmd_*.cpp (the arguments after its command word,
+// parsed with parse_cmd_args), declared in apps/cli.hpp or apps/cmd_*.hpp and listed in kCommands.
 #include <iostream>
 #include <string>
 
@@ -50,24 +51,14 @@ MESH formats: .off .obj .ply (ascii/binary) .stl (ascii/binary) .pmi (intrinsic,
 
 struct Command {
   const char* name;
-  int (*run)(const Args&);
-};
-
-/// Subcommands that parse their own arguments (argv after the command word).
-struct RawCommand {
-  const char* name;
   int (*run)(int, char**);
 };
 
-/// The dispatch tables: adding a subcommand is one line here (and its cmd_*.cpp).
-const RawCommand kRawCommands[] = {
-    {"extrapolate", cmd_extrapolate},
-    {"reference", cmd_reference_table},
-    {"study", cmd_study},
-};
+/// The dispatch table: adding a subcommand is one line here (and its cmd_*.cpp).
 const Command kCommands[] = {
-    {"period", cmd_period},     {"topology", cmd_topology}, {"validate", cmd_validate},
-    {"compare", cmd_compare},   {"generate", cmd_generate},
+    {"period", cmd_period},           {"topology", cmd_topology},          {"validate", cmd_validate},
+    {"compare", cmd_compare},         {"generate", cmd_generate},          {"extrapolate", cmd_extrapolate},
+    {"reference", cmd_reference_table}, {"study", cmd_study},
 };
 
 int dispatch(int argc, char** argv) {
@@ -76,12 +67,10 @@ int dispatch(int argc, char** argv) {
     std::cout << kUsage;
     return 0;
   }
-  if (cmd.empty() || cmd.rfind("--", 0) == 0) return cmd_default(parse_args(argc, argv, 1));
+  if (cmd.empty() || cmd.rfind("--", 0) == 0) return cmd_default(argc - 1, argv + 1);
   if (cmd == "generate" && is_generate_family(argc - 2, argv + 2)) return cmd_generate_family(argc - 2, argv + 2);
-  for (const RawCommand& c : kRawCommands)
-    if (cmd == c.name) return c.run(argc - 2, argv + 2);
   for (const Command& c : kCommands)
-    if (cmd == c.name) return c.run(parse_args(argc, argv, 2));
+    if (cmd == c.name) return c.run(argc - 2, argv + 2);
   std::string names;
   for (const Command& c : kCommands) names += (names.empty() ? "" : ", ") + std::string(c.name);
   throw Error(ErrorCode::usage, "unknown command (" + names + ")", cmd);

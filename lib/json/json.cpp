@@ -89,7 +89,9 @@ Json text_rows(const std::vector<std::vector<std::string>>& m) {
   return rows;
 }
 
-Json re_im(const DecimalMatrix& d) {
+/// {"re", "im"} of decimal text (a DecimalMatrix or a PeriodMatrixText).
+template <class Text>
+Json re_im(const Text& d) {
   Json j = Json::object();
   j["re"] = text_rows(d.re);
   j["im"] = text_rows(d.im);
@@ -667,13 +669,6 @@ std::vector<ReferenceCurve> read_reference_curves(const std::string& path) {
 
 namespace {
 
-Json text_re_im(const PeriodMatrixText& t) {
-  Json j = Json::object();
-  j["re"] = text_rows(t.re);
-  j["im"] = text_rows(t.im);
-  return j;
-}
-
 /// The member `key` of the object `o` (at JSON path `at`), or Error(bad_token, ..., "<file> <at>.<key>").
 const Json& required(const Json& o, const char* key, const std::string& file, const std::string& at) {
   const Json* v = member(o, key);
@@ -777,7 +772,7 @@ std::string to_json(const ReferenceTable& table) {
     Json disc = Json::object();
     disc["precision_bits"] = e.precision_bits;
     disc["verified_digits"] = e.verified_digits;
-    disc["period_matrix"] = text_re_im(e.discrete);
+    disc["period_matrix"] = re_im(e.discrete);
     o["discrete"] = std::move(disc);
     if (e.limit) {
       const ReferenceTableEntry::Limit& L = *e.limit;
@@ -785,7 +780,7 @@ std::string to_json(const ReferenceTable& table) {
       lim["family"] = Json(L.family);
       lim["faces"] = Json(L.faces);
       lim["orders"] = Json(L.orders);
-      lim["period_matrix"] = text_re_im(L.period_matrix);
+      lim["period_matrix"] = re_im(L.period_matrix);
       lim["error_estimate"] = L.error_estimate;
       lim["reliable"] = L.reliable;
       lim["warnings"] = Json(L.warnings);
@@ -795,7 +790,7 @@ std::string to_json(const ReferenceTable& table) {
     if (e.exact) {
       Json ex = Json::object();
       ex["source"] = e.exact->source;
-      ex["period_matrix"] = text_re_im(e.exact->period_matrix);
+      ex["period_matrix"] = re_im(e.exact->period_matrix);
       o["exact"] = std::move(ex);
       if (!e.exact->distance_discrete_exact.empty()) o["distance_discrete_exact"] = e.exact->distance_discrete_exact;
     }

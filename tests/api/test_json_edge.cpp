@@ -14,15 +14,20 @@
 using namespace pm;
 
 namespace {
-/// The element of the Error thrown by reading `text`, or "" when it reads.
-std::string element_of(const std::string& text) {
+/// The element of the Error(bad_token) thrown by `read()`, or "" when it reads.
+template <class Read>
+std::string bad_token_element(Read read) {
   try {
-    (void)read_period_matrix_json(text);
+    read();
   } catch (const Error& e) {
     CHECK(e.code() == ErrorCode::bad_token);
     return e.element();
   }
   return "";
+}
+/// The element of the Error thrown by reading `text`, or "" when it reads.
+std::string element_of(const std::string& text) {
+  return bad_token_element([&] { (void)read_period_matrix_json(text); });
 }
 }  // namespace
 
@@ -107,13 +112,7 @@ std::string file_text(const std::string& path) {
 std::string reference_table_error(const std::string& text) {
   const std::string path = (std::filesystem::temp_directory_path() / "pm_test_reference_table.json").string();
   std::ofstream(path, std::ios::binary) << text;
-  try {
-    (void)read_reference_table(path);
-  } catch (const Error& e) {
-    CHECK(e.code() == ErrorCode::bad_token);
-    return e.element();
-  }
-  return "";
+  return bad_token_element([&] { (void)read_reference_table(path); });
 }
 }  // namespace
 
