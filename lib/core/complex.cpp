@@ -1,4 +1,5 @@
 #include "core/complex.hpp"
+#include "core/large_buffer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -39,7 +40,7 @@ std::vector<int> halfedges_by_edge_key(int num_vertices, const std::vector<std::
   const int H = 3 * static_cast<int>(faces.size());
   auto lo = [&](int h) { return std::min(faces[h / 3][h % 3], faces[h / 3][(h % 3 + 1) % 3]); };
   auto hi = [&](int h) { return std::max(faces[h / 3][h % 3], faces[h / 3][(h % 3 + 1) % 3]); };
-  std::vector<int> start(num_vertices + 1, 0), order(H);
+  std::vector<int> start = large_vector<int>(num_vertices + 1, 0), order = large_vector<int>(H);
   for (int h = 0; h < H; ++h) ++start[lo(h) + 1];
   for (int v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
   {
@@ -70,6 +71,7 @@ Complex build_complex_sorted(int num_vertices, const std::vector<std::array<int,
   Complex c;
   c.num_vertices = num_vertices;
   const int F = static_cast<int>(faces.size());
+  for (auto* a : {&c.he_vertex, &c.he_twin, &c.he_edge}) reserve_large(*a, 3 * std::size_t(F));
   c.he_vertex.resize(3 * F);
   c.he_twin.assign(3 * F, -1);
   c.he_edge.assign(3 * F, -1);
@@ -124,6 +126,7 @@ Complex build_complex_sorted(int num_vertices, const std::vector<std::array<int,
   int E = 0;
   for (int h = 0; h < 3 * F; ++h)
     if (c.he_edge[h] == h) ++E;
+  reserve_large(c.edge_halfedge, E);
   c.edge_halfedge.resize(E);
   E = 0;
   for (int h = 0; h < 3 * F; ++h) {
@@ -140,7 +143,7 @@ Complex build_complex_sorted(int num_vertices, const std::vector<std::array<int,
 std::vector<double> Surface::squared_lengths_double() const {
   const int E = complex.num_edges();
   if (!embedded()) return edge_sq_lengths;
-  std::vector<double> out(E);
+  std::vector<double> out = large_vector<double>(E);
   for (int e = 0; e < E; ++e) {
     const auto& p = positions[complex.edge_tail(e)];
     const auto& q = positions[complex.edge_head(e)];
@@ -212,16 +215,18 @@ std::vector<std::vector<int>> connected_components(const Complex& c) {
   UnionFind sets(c.num_vertices);
   auto find = [&](int x) { return sets.find(x); };
   for (int h = 0; h < c.num_halfedges(); ++h) sets.unite(c.tail(h), c.head(h));
-  std::vector<int> comp_of_root(c.num_vertices, -1);
-  std::vector<std::vector<int>> comps;
-  for (int f = 0; f < c.num_faces(); ++f) {
-    int r = find(c.he_vertex[3 * f]);
-    if (comp_of_root[r] < 0) {
-      comp_of_root[r] = static_cast<int>(comps.size());
-      comps.emplace_back();
+  std::vector<int> comp_of_root(c.num_vertices, -1), size;
+  for (int f = 0; f < c.num_faces(); ++f) {  // number the components, count their faces
+    int& k = comp_of_root[find(c.he_vertex[3 * f])];
+    if (k < 0) {
+      k = static_cast<int>(size.size());
+      size.push_back(0);
     }
-    comps[comp_of_root[r]].push_back(f);
+    ++size[k];
   }
+  std::vector<std::vector<int>> comps(size.size());
+  for (std::size_t k = 0; k < comps.size(); ++k) reserve_large(comps[k], size[k]);
+  for (int f = 0; f < c.num_faces(); ++f) comps[comp_of_root[find(c.he_vertex[3 * f])]].push_back(f);
   return comps;
 }
 

@@ -1,4 +1,5 @@
 #include "homology/homology.hpp"
+#include "core/large_buffer.hpp"
 
 #include <string>
 #include <utility>
@@ -26,10 +27,10 @@ namespace {
 template <class SignOf>
 SparseIntMatrix boundary_matrix_2_from(const Complex& c, SignOf sign_of) {
   const int F = c.num_faces();
-  std::vector<std::int64_t> col_start(std::size_t(F) + 1, 0), value;
+  std::vector<std::int64_t> col_start = large_vector<std::int64_t>(std::size_t(F) + 1, 0), value;
   std::vector<int> row_index;
-  row_index.reserve(c.he_edge.size());
-  value.reserve(c.he_edge.size());
+  reserve_large(row_index, c.he_edge.size());
+  reserve_large(value, c.he_edge.size());
   for (int f = 0; f < F; ++f) {
     std::pair<int, int> side[3];
     for (int i = 0; i < 3; ++i) side[i] = {c.he_edge[3 * f + i], sign_of(3 * f + i)};

@@ -1,4 +1,5 @@
 #include "homology/smith.hpp"
+#include "core/large_buffer.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -402,17 +403,17 @@ class FillFreePeeler {
       : a_(a), record_(record), m_(a.rows()), n_(a.cols()) {
     if (a.nnz() > std::numeric_limits<int>::max())
       throw Error(ErrorCode::count_too_large, "Smith normal form: more than 2^31-1 nonzero entries");
-    row_count_.assign(m_, 0);
-    col_count_.resize(n_);
+    row_count_ = large_vector<int>(m_, 0);
+    col_count_ = large_vector<int>(n_);
     for (int c = 0; c < n_; ++c) {
       col_count_[c] = static_cast<int>(a.col_start(c + 1) - a.col_start(c));
       for (std::int64_t k = a.col_start(c); k < a.col_start(c + 1); ++k) ++row_count_[a.row_index(k)];
     }
-    row_start_.resize(std::size_t(m_) + 1);  // nnz <= INT_MAX: int offsets
+    row_start_ = large_vector<int>(std::size_t(m_) + 1);  // nnz <= INT_MAX: int offsets
     row_start_[0] = 0;
     for (int r = 0; r < m_; ++r) row_start_[r + 1] = row_start_[r] + row_count_[r];
-    row_col_.resize(a.nnz());
-    row_pos_.resize(a.nnz());
+    row_col_ = large_vector<int>(a.nnz());
+    row_pos_ = large_vector<int>(a.nnz());
     for (int c = 0; c < n_; ++c)  // row_start_[r] runs to the end of row r, then moves up one
       for (std::int64_t k = a.col_start(c); k < a.col_start(c + 1); ++k) {
         const int t = row_start_[a.row_index(k)]++;
@@ -421,8 +422,8 @@ class FillFreePeeler {
       }
     for (int r = m_; r > 0; --r) row_start_[r] = row_start_[r - 1];
     row_start_[0] = 0;
-    row_state_.assign(m_, kLive);
-    col_state_.assign(n_, kLive);
+    row_state_ = large_vector<char>(m_, kLive);
+    col_state_ = large_vector<char>(n_, kLive);
     if (record_) pivots.reserve(std::min(m_, n_));
   }
 
@@ -430,8 +431,8 @@ class FillFreePeeler {
   /// again, until neither applies (at most kMaxRounds zeroing rounds).
   void run() {
     // a line is queued when its count reaches 1, which happens at most once
-    row_queue_.reserve(m_);
-    col_queue_.reserve(n_);
+    reserve_large(row_queue_, m_);
+    reserve_large(col_queue_, n_);
     for (int r = 0; r < m_; ++r)
       if (row_count_[r] == 1) row_queue_.push_back(r);
     for (int c = 0; c < n_; ++c)
@@ -529,7 +530,8 @@ class FillFreePeeler {
   // make Σ_{f∈S} ε_f C_f = 0. Then C_r += Σ_{f≠r} ε_f C_f makes column r zero (Lemma E4), and its
   // rows lose an entry, which restarts the peeling. Returns whether any column was zeroed.
   bool zero_closed_blocks() {
-    if (sign_.empty()) sign_.assign(n_, 0);
+    if (sign_.empty()) sign_ = large_vector<signed char>(n_, 0);
+    reserve_large(block_, n_);
     std::fill(sign_.begin(), sign_.end(), 0);
     bool progress = false;
     for (int r = 0; r < n_; ++r) {

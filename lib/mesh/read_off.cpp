@@ -5,6 +5,7 @@
 #include <climits>
 
 #include "mesh/load.hpp"
+#include "core/large_buffer.hpp"
 #include "mesh/text_scan.hpp"
 
 namespace pm {
@@ -32,6 +33,7 @@ PolygonMesh read_off(std::string_view data, bool keep_text) {
   if (V > INT_MAX || F > INT_MAX) throw Error(ErrorCode::count_too_large, "more than 2^31-1 elements", "header");
 
   PolygonMesh m;
+  reserve_large(m.positions, V);
   m.positions.resize(V);
   if (keep_text) m.position_text.resize(V);
   for (std::int64_t v = 0; v < V; ++v) {
@@ -46,8 +48,8 @@ PolygonMesh read_off(std::string_view data, bool keep_text) {
     }
     in.next_line();
   }
-  m.face_start.reserve(F + 1);
-  m.face_vertices.reserve(3 * F);
+  reserve_large(m.face_start, F + 1);
+  reserve_large(m.face_vertices, 3 * F);
   for (std::int64_t f = 0; f < F; ++f) {
     auto truncated = [&] {
       throw Error(ErrorCode::truncated_file, "file ends in face " + std::to_string(f) + " of " + std::to_string(F),

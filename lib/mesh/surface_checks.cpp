@@ -1,4 +1,5 @@
 #include "mesh/surface_checks.hpp"
+#include "core/large_buffer.hpp"
 #include "core/union_find.hpp"
 
 #include <algorithm>
@@ -45,10 +46,10 @@ std::vector<int> vertices_with_several_fans(const Complex& c, const std::vector<
 Orientation orient_by_majority(const Complex& c, const std::vector<char>& parallel) {
   const int F = c.num_faces();
   Orientation o;
-  o.flip.assign(F, 0);
-  o.component_of_face.assign(F, -1);
+  o.flip = large_vector<char>(F, 0);
+  o.component_of_face = large_vector<int>(F, -1);
   std::vector<int> queue;
-  queue.reserve(F);
+  reserve_large(queue, F);
   for (int root = 0; root < F; ++root) {
     if (o.component_of_face[root] >= 0) continue;
     const int comp = static_cast<int>(o.conflict_face.size());

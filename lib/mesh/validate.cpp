@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/halfedge_order.hpp"
+#include "core/large_buffer.hpp"
 #include "mesh/exact_geometry.hpp"
 #include "mesh/load.hpp"
 #include "mesh/surface_checks.hpp"
@@ -115,8 +116,8 @@ class EmbeddedValidation {
 
   void faces_stage() {
     const std::int64_t F = m_.num_faces();
-    tris_.corners.reserve(F);
-    tris_.input_face.reserve(F);
+    reserve_large(tris_.corners, F);
+    reserve_large(tris_.input_face, F);
     for (std::int64_t f = 0; f < F; ++f) {
       if (!face_ok(f)) continue;
       const std::int64_t b = m_.face_start[f], k = m_.face_start[f + 1] - b;
@@ -252,7 +253,8 @@ class EmbeddedValidation {
 
   // ---- compact the vertices in use (an increasing map, so order_ stays sorted)
   void compact_vertices() {
-    std::vector<int> new_id(V_, -1);
+    std::vector<int> new_id = large_vector<int>(V_, -1);
+    reserve_large(input_vertex_, V_);
     for (const auto& t : tris_.corners)
       for (int v : t) new_id[v] = 0;
     for (std::int64_t v = 0; v < V_; ++v)
@@ -271,6 +273,7 @@ class EmbeddedValidation {
   // ---- stage 5: vertex fans; stage 6: orientation
   void fans_and_orientation_stage() {
     glued_ = build_complex_sorted(NV_, tris_.corners, order_, true);
+    reserve_large(parallel_, glued_.num_halfedges());
     parallel_.assign(glued_.num_halfedges(), 0);
     for (int h = 0; h < glued_.num_halfedges(); ++h) {
       const int t = glued_.he_twin[h];
@@ -343,6 +346,7 @@ class EmbeddedValidation {
       }
     }
     whole.input_vertex = std::move(input_vertex_);
+    reserve_large(whole.input_face, tris_.input_face.size());
     whole.input_face.assign(tris_.input_face.begin(), tris_.input_face.end());
 
     std::vector<std::vector<int>> comps = connected_components(whole.complex);

@@ -1,4 +1,5 @@
 #include "topology/generators.hpp"
+#include "core/large_buffer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +28,8 @@ struct TreeCotree {
 /// Outgoing half-edges of every vertex in increasing index order (CSR).
 struct VertexStar {
   std::vector<int> offset, halfedges;
-  explicit VertexStar(const Complex& c) : offset(c.num_vertices + 1, 0), halfedges(c.num_halfedges()) {
+  explicit VertexStar(const Complex& c)
+      : offset(large_vector<int>(c.num_vertices + 1, 0)), halfedges(large_vector<int>(c.num_halfedges())) {
     for (int h = 0; h < c.num_halfedges(); ++h) ++offset[c.tail(h) + 1];
     for (int v = 0; v < c.num_vertices; ++v) offset[v + 1] += offset[v];
     for (int h = 0; h < c.num_halfedges(); ++h) halfedges[offset[c.tail(h)]++] = h;  // offset[v]: end of v
@@ -40,7 +42,8 @@ struct VertexStar {
 /// at most once, at its current distance.
 class VertexHeap {
  public:
-  VertexHeap(const std::vector<double>& dist, int num_vertices) : dist_(dist), pos_(num_vertices, -1) {}
+  VertexHeap(const std::vector<double>& dist, int num_vertices)
+      : dist_(dist), pos_(large_vector<int>(num_vertices, -1)) {}
   bool empty() const { return heap_.empty(); }
   /// Inserts v, or restores the order after dist[v] decreased.
   void update(int v) {
@@ -175,9 +178,9 @@ GeneratorSystem build_system(const Complex& c, const TreeCotree& t, bool with_du
 /// (half-edges in index order); fills dual_parent_edge and face_order.
 void order_cotree(const Complex& c, const std::vector<char>& is_cotree, TreeCotree& t) {
   const int F = c.num_faces();
-  t.dual_parent_edge.assign(F, -1);
+  t.dual_parent_edge = large_vector<int>(F, -1);
   t.face_order.clear();
-  t.face_order.reserve(F);
+  reserve_large(t.face_order, F);
   std::vector<char> seen(F, 0);
   seen[0] = 1;
   t.face_order.push_back(0);
@@ -213,10 +216,10 @@ GeneratorSystem greedy_generators(const Complex& c, const std::vector<double>& l
       throw Error(ErrorCode::invalid_length, "edge length must be positive and finite", "edge " + std::to_string(e));
   VertexStar star(c);
   // Dijkstra, ties by vertex index; a tree edge changes only on a strictly shorter distance.
-  std::vector<double> dist(V, INFINITY);
+  std::vector<double> dist = large_vector<double>(V, INFINITY);
   TreeCotree t;
   t.root_vertex = root;
-  t.parent_halfedge.assign(V, -1);
+  t.parent_halfedge = large_vector<int>(V, -1);
   // The vertex popped next is the unfinished one with the least (dist, index), as with a lazy
   // priority queue of (dist, vertex) pairs; the indexed heap holds each vertex once.
   std::vector<char> done(V, 0);
@@ -243,7 +246,7 @@ GeneratorSystem greedy_generators(const Complex& c, const std::vector<double>& l
     if (t.parent_halfedge[v] >= 0) in_tree[c.he_edge[t.parent_halfedge[v]]] = 1;
   // Maximum-weight spanning tree of the dual graph on the edges not in T (Kruskal).
   std::vector<std::pair<double, int>> candidates;  // (loop length, edge)
-  candidates.reserve(std::max(0, E - V + 1));
+  reserve_large(candidates, std::max(0, E - V + 1));
   for (int e = 0; e < E; ++e)
     if (!in_tree[e]) candidates.emplace_back(dist[c.edge_tail(e)] + len[e] + dist[c.edge_head(e)], e);
   std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {

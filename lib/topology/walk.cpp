@@ -1,4 +1,5 @@
 #include "topology/walk.hpp"
+#include "core/large_buffer.hpp"
 
 #include "topology/detail.hpp"
 
@@ -120,7 +121,7 @@ std::vector<std::vector<std::int64_t>> detail::intersection_matrix_unchecked(con
                                                                              const std::vector<Walk>& walks) {
   const size_t n = walks.size();
   std::vector<std::vector<std::int64_t>> C(n, std::vector<std::int64_t>(n, 0));
-  std::vector<std::int64_t> eta(c.num_edges(), 0);  // scratch, reset after each row
+  std::vector<std::int64_t> eta = large_vector<std::int64_t>(c.num_edges(), 0);  // scratch, reset after each row
   for (size_t i = 0; i < n; ++i) {
     auto crossings = left_push_crossings(c, walks[i]);
     for (auto [e, s] : crossings) eta[e] += s;
