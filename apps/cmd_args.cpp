@@ -14,17 +14,21 @@ std::string CmdArgs::get(const std::string& key, const std::string& fallback) co
   return it == options.end() ? fallback : it->second;
 }
 
+std::optional<double> parse_number(const std::string& text) {
+  try {
+    size_t pos = 0;
+    const double v = std::stod(text, &pos);
+    if (pos == text.size()) return v;
+  } catch (...) {
+  }
+  return std::nullopt;
+}
+
 double CmdArgs::number(const std::string& key, double fallback) const {
   if (!has(key)) return fallback;
   const std::string& t = options.at(key);
-  try {
-    size_t pos = 0;
-    double v = std::stod(t, &pos);
-    if (pos != t.size()) throw std::invalid_argument("");
-    return v;
-  } catch (...) {
-    throw Error(ErrorCode::usage, "option needs a number", key + " " + t);
-  }
+  if (std::optional<double> v = parse_number(t)) return *v;
+  throw Error(ErrorCode::usage, "option needs a number", key + " " + t);
 }
 
 long long CmdArgs::integer(const std::string& key, long long fallback) const {
@@ -32,12 +36,12 @@ long long CmdArgs::integer(const std::string& key, long long fallback) const {
   const std::string& t = options.at(key);
   try {
     size_t pos = 0;
-    long long v = std::stoll(t, &pos, 10);
+    const long long v = std::stoll(t, &pos, 10);
     if (pos == t.size()) return v;
-    double d = std::stod(t, &pos);  // "2.0", "1e3": integral decimals
-    if (pos == t.size() && std::nearbyint(d) == d && std::fabs(d) < 9.2e18) return static_cast<long long>(d);
   } catch (...) {
   }
+  const std::optional<double> d = parse_number(t);  // "2.0", "1e3": integral decimals
+  if (d && std::nearbyint(*d) == *d && std::fabs(*d) < 9.2e18) return static_cast<long long>(*d);
   throw Error(ErrorCode::usage, "option needs an integer", key + " " + t);
 }
 
@@ -54,14 +58,9 @@ std::vector<double> CmdArgs::numbers(const std::string& key) const {
   std::stringstream ss(options.at(key));
   std::string item;
   while (std::getline(ss, item, ',')) {
-    try {
-      size_t pos = 0;
-      double v = std::stod(item, &pos);
-      if (pos != item.size()) throw std::invalid_argument("");
-      out.push_back(v);
-    } catch (...) {
-      throw Error(ErrorCode::usage, "option needs comma-separated numbers", key + " " + options.at(key));
-    }
+    std::optional<double> v = parse_number(item);
+    if (!v) throw Error(ErrorCode::usage, "option needs comma-separated numbers", key + " " + options.at(key));
+    out.push_back(*v);
     if (out.size() > 64) throw Error(ErrorCode::usage, "too many numbers", key);
   }
   return out;

@@ -2,6 +2,7 @@
 // and valued options and parses the arguments after its command word; typed readers check values.
 #pragma once
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct CmdArgs {
   /// Comma-separated numbers ("2,4,6"); Error(usage) on a bad entry or more than 64 entries.
   std::vector<double> numbers(const std::string& key) const;
 };
+
+/// The number `text` spells in full (std::stod syntax), or nullopt: the one number reader of the CLI.
+std::optional<double> parse_number(const std::string& text);
 
 /// Parses argv[0..argc): `flags` take no value, `valued` take the next argument; any other
 /// "-x" or "--x" (but not a negative number such as "-1" or "-.5") is Error(usage, "unknown option").

@@ -20,13 +20,9 @@ std::vector<std::vector<double>> number_groups(const std::string& option, const 
     std::stringstream gs(group);
     std::string tok;
     while (std::getline(gs, tok, ',')) {
-      try {
-        size_t pos = 0;
-        g.push_back(std::stod(tok, &pos));
-        if (pos != tok.size()) throw std::invalid_argument("");
-      } catch (...) {
-        throw Error(ErrorCode::usage, "not a number", option + " " + tok);
-      }
+      std::optional<double> v = parse_number(tok);
+      if (!v) throw Error(ErrorCode::usage, "not a number", option + " " + tok);
+      g.push_back(*v);
     }
     if (g.size() != per_group)
       throw Error(ErrorCode::usage, "each group needs " + std::to_string(per_group) + " comma-separated numbers",

@@ -28,16 +28,13 @@ std::vector<SpherePoint> parse_branch(const std::string& text) {
       continue;
     }
     auto comma = g.find(',');
-    try {
-      if (comma == std::string::npos) throw std::invalid_argument("");
-      size_t p1 = 0, p2 = 0;
-      std::string xs = g.substr(0, comma), ys = g.substr(comma + 1);
-      double x = std::stod(xs, &p1), y = std::stod(ys, &p2);
-      if (p1 != xs.size() || p2 != ys.size()) throw std::invalid_argument("");
-      out.push_back({{x, y}, false});
-    } catch (...) {
-      throw Error(ErrorCode::usage, "--branch needs \"x,y;x,y;...\" groups (or inf)", group);
+    std::optional<double> x, y;
+    if (comma != std::string::npos) {
+      x = parse_number(g.substr(0, comma));
+      y = parse_number(g.substr(comma + 1));
     }
+    if (!x || !y) throw Error(ErrorCode::usage, "--branch needs \"x,y;x,y;...\" groups (or inf)", group);
+    out.push_back({{*x, *y}, false});
     if (out.size() > 200) throw Error(ErrorCode::usage, "too many branch points", "--branch");
   }
   return out;
