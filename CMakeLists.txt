@@ -26,6 +26,9 @@ if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
   set(PM_HAVE_CHOLMOD ON)
   find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig)
 endif()
+find_path(ARB_INCLUDE_DIR arb.h REQUIRED)  # Debian libflint-arb-dev: the ball arithmetic of --certify
+find_library(ARB_LIBRARY NAMES flint-arb arb REQUIRED)
+find_library(FLINT_LIBRARY flint REQUIRED)
 
 include(cmake/Modules.cmake)
 
@@ -52,6 +55,11 @@ if(PM_HAVE_CHOLMOD)
   target_link_libraries(pm_core PUBLIC ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
   target_compile_definitions(pm_core PUBLIC PM_HAVE_CHOLMOD=1)
 endif()
+
+# Arb is private to solve/certify.cpp (no installed header includes it); pm_solve is static, so the
+# export still links it for consumers ($<LINK_ONLY:...>).
+target_include_directories(pm_solve PRIVATE ${ARB_INCLUDE_DIR})
+target_link_libraries(pm_solve PRIVATE ${ARB_LIBRARY} ${FLINT_LIBRARY})
 
 # The aggregate library other projects link: periodmatrix::periodmatrix
 add_library(periodmatrix INTERFACE)

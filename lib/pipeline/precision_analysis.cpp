@@ -210,7 +210,7 @@ Certificate certify_periods(const Surface& input, const DoubledSurface* doubled,
   c.statement =
       "for the exact input metric: ((Ht_bb)^-1)_jj <= (Im Omega_poly)_jj <= (Ht_aa - Ht_ab Ht_bb^-1 Ht_ba)_jj, "
       "Ht the Gram matrix of exactly closed cochains h_k + delta f_k with the given periods, every "
-      "step in outward-rounded interval arithmetic (proofs/error-bounds.md section 4)";
+      "step in Arb ball arithmetic, endpoints rounded outward (proofs/error-bounds.md section 4)";
   c.seconds = seconds_since(t0);
   return c;
 }

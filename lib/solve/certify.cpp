@@ -1,7 +1,11 @@
 #include "solve/certify.hpp"
 
+#include <arb.h>
+#include <arb_mat.h>
+#include <flint/fmpq.h>
 #include <mpfr.h>
 
+#include <algorithm>
 #include <string>
 
 #include "core/error.hpp"
@@ -10,107 +14,71 @@ namespace pm {
 
 namespace {
 
-/// Closed interval with outward-rounded MPFR endpoints (at the default precision when created).
-struct Interval {
-  Mpfr lo, hi;
+constexpr slong kGuardBits = 32;
+
+// Arb balls (midpoint ± radius; every operation's output ball contains the exact result of the
+// operation on any points of its input balls), owned by RAII.
+class Ball {
+ public:
+  Ball() { arb_init(x_); }
+  ~Ball() { arb_clear(x_); }
+  Ball(const Ball&) = delete;
+  Ball& operator=(const Ball&) = delete;
+  arb_ptr get() { return x_; }
+  arb_srcptr get() const { return x_; }
+
+ private:
+  arb_t x_;
 };
 
-mpfr_ptr raw(Mpfr& x) { return x.backend().data(); }
-mpfr_srcptr raw(const Mpfr& x) { return x.backend().data(); }
+class BallVector {
+ public:
+  explicit BallVector(int n) : n_(n), v_(_arb_vec_init(n)) {}  // all exact zeros
+  ~BallVector() { _arb_vec_clear(v_, n_); }
+  BallVector(const BallVector&) = delete;
+  BallVector& operator=(const BallVector&) = delete;
+  arb_ptr operator[](int i) { return v_ + i; }
 
-Interval point(double x) {
-  Interval r;
-  r.lo = x;  // exact: the precision is >= 53 bits
-  r.hi = x;
+ private:
+  slong n_;
+  arb_ptr v_;
+};
+
+class BallMatrix {
+ public:
+  BallMatrix(int rows, int cols) { arb_mat_init(m_, rows, cols); }  // all exact zeros
+  ~BallMatrix() { arb_mat_clear(m_); }
+  BallMatrix(const BallMatrix&) = delete;
+  BallMatrix& operator=(const BallMatrix&) = delete;
+  arb_ptr operator()(int i, int j) { return arb_mat_entry(m_, i, j); }
+  arb_mat_struct* get() { return m_; }
+
+ private:
+  arb_mat_t m_;
+};
+
+/// The block of `m` with rows r0.. and columns c0.. of the size of `out`, copied exactly.
+void copy_block(BallMatrix& out, BallMatrix& m, int r0, int c0) {
+  for (slong i = 0; i < arb_mat_nrows(out.get()); ++i)
+    for (slong j = 0; j < arb_mat_ncols(out.get()); ++j)
+      arb_set(out(static_cast<int>(i), static_cast<int>(j)), m(r0 + static_cast<int>(i), c0 + static_cast<int>(j)));
+}
+
+/// A ball containing the exact rational q.
+void set_rational(arb_ptr out, const Rational& q, slong prec) {
+  fmpq_t f;
+  fmpq_init(f);
+  fmpq_set_mpq(f, q.backend().data());
+  arb_set_fmpq(out, f, prec);
+  fmpq_clear(f);
+}
+
+/// [lower, upper] ⊇ the ball, endpoints rounded outward to the current MPFR precision.
+CertifiedInterval interval_of(arb_srcptr x) {
+  CertifiedInterval r;
+  arb_get_interval_mpfr(r.lower.backend().data(), r.upper.backend().data(), x);
   return r;
 }
-
-Interval from_rational(const Rational& q) {
-  Interval r;
-  mpfr_set_q(raw(r.lo), q.backend().data(), MPFR_RNDD);
-  mpfr_set_q(raw(r.hi), q.backend().data(), MPFR_RNDU);
-  return r;
-}
-
-Interval operator+(const Interval& a, const Interval& b) {
-  Interval r;
-  mpfr_add(raw(r.lo), raw(a.lo), raw(b.lo), MPFR_RNDD);
-  mpfr_add(raw(r.hi), raw(a.hi), raw(b.hi), MPFR_RNDU);
-  return r;
-}
-
-Interval operator-(const Interval& a, const Interval& b) {
-  Interval r;
-  mpfr_sub(raw(r.lo), raw(a.lo), raw(b.hi), MPFR_RNDD);
-  mpfr_sub(raw(r.hi), raw(a.hi), raw(b.lo), MPFR_RNDU);
-  return r;
-}
-
-Interval operator*(const Interval& a, const Interval& b) {
-  const Mpfr* x[2] = {&a.lo, &a.hi};
-  const Mpfr* y[2] = {&b.lo, &b.hi};
-  Interval r;
-  Mpfr t;
-  bool first = true;
-  for (const Mpfr* p : x)
-    for (const Mpfr* q : y) {
-      mpfr_mul(raw(t), raw(*p), raw(*q), MPFR_RNDD);
-      if (first || t < r.lo) r.lo = t;
-      mpfr_mul(raw(t), raw(*p), raw(*q), MPFR_RNDU);
-      if (first || t > r.hi) r.hi = t;
-      first = false;
-    }
-  return r;
-}
-
-bool contains_zero(const Interval& a) { return a.lo <= 0 && a.hi >= 0; }
-
-Interval reciprocal(const Interval& a, const char* what) {
-  if (contains_zero(a))
-    throw Error(ErrorCode::numerical_failure,
-                "interval pivot contains 0: the certified enclosure needs more bits", what);
-  Interval r;
-  mpfr_ui_div(raw(r.lo), 1, raw(a.hi), MPFR_RNDD);
-  mpfr_ui_div(raw(r.hi), 1, raw(a.lo), MPFR_RNDU);
-  return r;
-}
-
-/// Enclosure of sqrt(q) for a rational q > 0.
-Interval sqrt_rational(const Rational& q) {
-  Interval x = from_rational(q), r;
-  mpfr_sqrt(raw(r.lo), raw(x.lo), MPFR_RNDD);
-  mpfr_sqrt(raw(r.hi), raw(x.hi), MPFR_RNDU);
-  return r;
-}
-
-using IntervalMatrix = std::vector<std::vector<Interval>>;
-
-/// Enclosure of A⁻¹ by Gauss–Jordan without pivoting (A an enclosure of an SPD matrix, whose
-/// pivots are positive in the exact arithmetic; an interval pivot containing 0 throws).
-IntervalMatrix inverse(IntervalMatrix A) {
-  const int n = static_cast<int>(A.size());
-  IntervalMatrix X(n, std::vector<Interval>(n));
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) X[i][j] = point(i == j ? 1.0 : 0.0);
-  for (int k = 0; k < n; ++k) {
-    Interval inv = reciprocal(A[k][k], ("pivot " + std::to_string(k)).c_str());
-    for (int j = 0; j < n; ++j) {
-      A[k][j] = A[k][j] * inv;
-      X[k][j] = X[k][j] * inv;
-    }
-    for (int i = 0; i < n; ++i) {
-      if (i == k) continue;
-      Interval f = A[i][k];
-      for (int j = 0; j < n; ++j) {
-        A[i][j] = A[i][j] - f * A[k][j];
-        X[i][j] = X[i][j] - f * X[k][j];
-      }
-    }
-  }
-  return X;
-}
-
-CertifiedInterval out(const Interval& a) { return CertifiedInterval{a.lo, a.hi}; }
 
 }  // namespace
 
@@ -124,14 +92,18 @@ CertifiedEnclosure certify_im_period(const Complex& c, const std::vector<Rationa
     if (static_cast<int>(cochains[k].size()) != E || static_cast<int>(potentials[k].size()) != V)
       throw Error(ErrorCode::usage, "certify_im_period: cochain or potential of the wrong size",
                   "cochain " + std::to_string(k));
-  MpfrPrecisionScope scope(std::max(bits, 64));
+  MpfrPrecisionScope scope(std::max(bits, 64));  // the endpoints' precision
+  // Arb works with guard bits, so that its accumulated rounding radii stay below the one outward
+  // rounding of each endpoint to `bits` (bench/RESULTS.md, "Certified enclosure: Arb balls").
+  const slong prec = mpfr_precision_bits() + kGuardBits;
   CertifiedEnclosure result;
   result.genus = g;
   result.bits = mpfr_precision_bits();
   if (g == 0) return result;
 
-  // Enclosures of the cotan weights from the exact lengths: cot = (b + c − a) / (4A).
-  std::vector<Interval> w(E, point(0.0));
+  // Balls around the cotan weights from the exact lengths: cot = (b + c − a) / (4A), 1/(4A) = (16A²)^(−1/2).
+  BallVector w(E);
+  Ball t, inv_four_area;
   for (int f = 0; f < c.num_faces(); ++f) {
     const Rational* l[3] = {&sq[c.he_edge[3 * f]], &sq[c.he_edge[3 * f + 1]], &sq[c.he_edge[3 * f + 2]]};
     const Rational &a = *l[0], &b = *l[1], &cc = *l[2];
@@ -139,43 +111,53 @@ CertifiedEnclosure certify_im_period(const Complex& c, const std::vector<Rationa
     if (!(sixteen_area_sq > 0))
       throw Error(ErrorCode::degenerate_face, "zero area or violated triangle inequality",
                   ErrorElement::face(f));
-    Interval inv_four_area = reciprocal(sqrt_rational(sixteen_area_sq), "4A");
+    set_rational(inv_four_area.get(), sixteen_area_sq, prec);
+    arb_rsqrt(inv_four_area.get(), inv_four_area.get(), prec);
     for (int i = 0; i < 3; ++i) {
       Rational num = (*l[(i + 1) % 3] + *l[(i + 2) % 3] - *l[i]) / 2;  // exact
-      int e = c.he_edge[3 * f + i];
-      w[e] = w[e] + from_rational(num) * inv_four_area;
+      set_rational(t.get(), num, prec);
+      arb_addmul(w[c.he_edge[3 * f + i]], t.get(), inv_four_area.get(), prec);
     }
   }
-  // Enclosure of H̃_kl = Σ_e w_e h̃_k(e) h̃_l(e), h̃_k = ω_k + δf_k (exactly closed, integer periods).
-  IntervalMatrix H(n, std::vector<Interval>(n, point(0.0)));
-  std::vector<Interval> h(n);
+  // H̃_kl = Σ_e w_e h̃_k(e) h̃_l(e), h̃_k = ω_k + δf_k (exactly closed, integer periods); the doubles
+  // f_k and the integers ω_k are exact balls.
+  BallMatrix H(n, n);
+  BallVector h(n);
+  Ball wh;
   for (int e = 0; e < E; ++e) {
-    const int t = c.edge_tail(e), hd = c.edge_head(e);
-    for (int k = 0; k < n; ++k)
-      h[k] = point(static_cast<double>(cochains[k][e])) + (point(potentials[k][hd]) - point(potentials[k][t]));
+    const int tail = c.edge_tail(e), head = c.edge_head(e);
     for (int k = 0; k < n; ++k) {
-      Interval wk = w[e] * h[k];
-      for (int l = k; l < n; ++l) H[k][l] = H[k][l] + wk * h[l];
+      arb_set_d(h[k], potentials[k][head]);
+      arb_set_d(t.get(), potentials[k][tail]);
+      arb_sub(h[k], h[k], t.get(), prec);
+      arb_add_si(h[k], h[k], static_cast<slong>(cochains[k][e]), prec);
+    }
+    for (int k = 0; k < n; ++k) {
+      arb_mul(wh.get(), w[e], h[k], prec);
+      for (int l = k; l < n; ++l) arb_addmul(H(k, l), wh.get(), h[l], prec);
     }
   }
   for (int k = 0; k < n; ++k)
-    for (int l = 0; l < k; ++l) H[k][l] = H[l][k];
-  // Y_jj ≥ ((H̃_bb)⁻¹)_jj and Y_jj ≤ (H̃_aa − H̃_ab H̃_bb⁻¹ H̃_ba)_jj.
-  IntervalMatrix Hbb(g, std::vector<Interval>(g));
-  for (int i = 0; i < g; ++i)
-    for (int j = 0; j < g; ++j) Hbb[i][j] = H[g + i][g + j];
-  IntervalMatrix X = inverse(Hbb);
-  for (int j = 0; j < g; ++j) {
-    // (H_ab X H_ba)_jj = Σ_pq H_a(j) b(p) X_pq H_b(q) a(j)
-    Interval quad = point(0.0);
-    for (int p = 0; p < g; ++p)
-      for (int q = 0; q < g; ++q) quad = quad + H[j][g + p] * X[p][q] * H[g + q][j];
-    Interval upper = H[j][j] - quad;
-    result.im_diagonal.push_back(CertifiedInterval{X[j][j].lo, upper.hi});
-  }
+    for (int l = 0; l < k; ++l) arb_set(H(k, l), H(l, k));
+  // Y_jj ≥ ((H̃_bb)⁻¹)_jj and Y_jj ≤ (H̃_aa − H̃_ab H̃_bb⁻¹ H̃_ba)_jj. X ⊇ H̃_bb⁻¹ by Arb's
+  // Cholesky inverse, which also proves H̃_bb positive definite (0 when it cannot at this precision).
+  BallMatrix Haa(g, g), Hab(g, g), Hba(g, g), Hbb(g, g), X(g, g), T(g, g), S(g, g);
+  copy_block(Haa, H, 0, 0);
+  copy_block(Hab, H, 0, g);
+  copy_block(Hba, H, g, 0);
+  copy_block(Hbb, H, g, g);
+  if (!arb_mat_spd_inv(X.get(), Hbb.get(), prec))
+    throw Error(ErrorCode::numerical_failure,
+                "the ball Cholesky factor of H_bb is not certainly positive: the certified enclosure needs more bits",
+                "H_bb");
+  arb_mat_mul(T.get(), Hab.get(), X.get(), prec);
+  arb_mat_mul(S.get(), T.get(), Hba.get(), prec);
+  arb_mat_sub(S.get(), Haa.get(), S.get(), prec);  // S ⊇ H̃_aa − H̃_ab H̃_bb⁻¹ H̃_ba
+  for (int j = 0; j < g; ++j)
+    result.im_diagonal.push_back(CertifiedInterval{interval_of(X(j, j)).lower, interval_of(S(j, j)).upper});
   result.gram.resize(n);
   for (int k = 0; k < n; ++k)
-    for (int l = 0; l < n; ++l) result.gram[k].push_back(out(H[k][l]));
+    for (int l = 0; l < n; ++l) result.gram[k].push_back(interval_of(H(k, l)));
   return result;
 }
 

@@ -5,12 +5,13 @@
 // proofs/bounds.md), so
 //     (H̃_bb)⁻¹ ⪯ Y_poly ⪯ H̃_aa − H̃_ab H̃_bb⁻¹ H̃_ba          (Loewner order),
 // and in particular the diagonal entries Y_jj lie between the diagonal entries of the two sides.
-// Every step is done in interval arithmetic with MPFR directed rounding (no MPFI needed): exact
-// rational squared lengths → exact 16A² and b + c − a → enclosure of 4A (sqrt rounded down/up)
-// → enclosures of the cotan weights → of h̃ (f_k are doubles, ω_k integers) → of H̃ → of the
-// 2g×2g inverse and Schur complement by interval Gaussian elimination. The result is a
-// mathematical statement about the exact input (proofs/error-bounds.md §4); rounding only widens
-// the intervals. Indices: blocks a = 0..g−1, b = g..2g−1 of the dual cochains (W = J).
+// Every step is done in Arb's ball arithmetic (Debian libflint-arb-dev): exact rational squared
+// lengths → exact 16A² and b + c − a → balls around 1/(4A) and the cotan weights → around h̃ (f_k
+// are doubles, ω_k integers: exact balls) → around H̃ → H̃_bb⁻¹ by arb_mat_spd_inv (which also proves
+// H̃_bb positive definite) and the Schur complement by ball matrix products. Every operation's
+// output ball contains the exact result, so the result is a mathematical statement about the exact
+// input (proofs/error-bounds.md §4); rounding only widens the balls. Indices: blocks a = 0..g−1,
+// b = g..2g−1 of the dual cochains (W = J).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -21,14 +22,14 @@
 
 namespace pm {
 
-/// A closed interval [lower, upper] of reals, endpoints as MPFR numbers (rounded outward).
+/// A closed interval [lower, upper] of reals, endpoints as MPFR numbers (rounded outward from Arb's ball).
 struct CertifiedInterval {
   Mpfr lower, upper;
 };
 
 struct CertifiedEnclosure {
   int genus = 0;
-  int bits = 0;                                ///< precision of the interval endpoints
+  int bits = 0;                                ///< precision of the interval endpoints (Arb uses 32 more)
   std::vector<CertifiedInterval> im_diagonal;  ///< [g] Y_jj ∈ [lower, upper]
   /// [2g][2g] enclosure of the Gram matrix H̃ of the closed cochains actually used.
   std::vector<std::vector<CertifiedInterval>> gram;
@@ -38,8 +39,8 @@ struct CertifiedEnclosure {
 /// exact squared lengths (exact_squared_lengths, solve/exact.hpp); dual_cochains [2g][E] integer
 /// closed cochains with wedge matrix J; potentials [2g][V] any doubles (the better they
 /// approximate the harmonic potentials, the tighter the result). Throws Error(degenerate_face,
-/// "face k") when 16A² ≤ 0, Error(usage) on size mismatch, Error(numerical_failure) when an
-/// interval pivot of the 2g×2g elimination contains 0 (precision too low: raise bits).
+/// face k) when 16A² ≤ 0, Error(usage) on size mismatch, Error(numerical_failure) when the ball
+/// Cholesky factorization cannot prove H̃_bb positive definite (precision too low: raise bits).
 CertifiedEnclosure certify_im_period(const Complex& complex, const std::vector<Rational>& sq_lengths,
                                      const std::vector<std::vector<std::int64_t>>& dual_cochains,
                                      const std::vector<std::vector<double>>& potentials, int bits = 128);
