@@ -94,7 +94,7 @@ CertifiedEnclosure certify_im_period(const Complex& c, const std::vector<Rationa
                   "cochain " + std::to_string(k));
   MpfrPrecisionScope scope(std::max(bits, 64));  // the endpoints' precision
   // Arb works with guard bits, so that its accumulated rounding radii stay below the one outward
-  // rounding of each endpoint to `bits` (bench/RESULTS.md, "Certified enclosure: Arb balls").
+  // rounding of each endpoint to `bits` (bench/RESULTS.md, "Certified enclosure: Arb balls vs hand-written intervals").
   const slong prec = mpfr_precision_bits() + kGuardBits;
   CertifiedEnclosure result;
   result.genus = g;

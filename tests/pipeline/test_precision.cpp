@@ -141,15 +141,25 @@ PmMatrix<Mpfr> high(const PmMatrix<Mpfr>& m) {
   return out;
 }
 
-CertifiedEnclosure certify_im_period_for_test(const Surface& s, const std::vector<std::vector<std::int64_t>>& cochains) {
-  std::vector<Rational> sq = exact_lengths_for(s, true);
+/// Potentials of the double harmonic forms, each passed through `round` (to make them worse).
+template <class Round>
+std::vector<std::vector<double>> harmonic_potentials(const Surface& s,
+                                                     const std::vector<std::vector<std::int64_t>>& cochains, Round round) {
   HarmonicForms<double> hf =
       harmonic_projection<double>(s.complex, compute_geometry<double>(s.complex, squared_lengths<double>(s)), cochains);
   std::vector<std::vector<double>> f(cochains.size(), std::vector<double>(s.complex.num_vertices));
   for (size_t k = 0; k < cochains.size(); ++k)
-    for (int v = 0; v < s.complex.num_vertices; ++v) f[k][v] = hf.potentials(v, static_cast<Eigen::Index>(k));
-  return certify_im_period(s.complex, sq, cochains, f, 128);
+    for (int v = 0; v < s.complex.num_vertices; ++v) f[k][v] = round(hf.potentials(v, static_cast<Eigen::Index>(k)));
+  return f;
 }
+
+CertifiedEnclosure certify_im_period_for_test(const Surface& s, const std::vector<std::vector<std::int64_t>>& cochains) {
+  std::vector<Rational> sq = exact_lengths_for(s, true);
+  auto unchanged = [](double x) { return x; };
+  return certify_im_period(s.complex, sq, cochains, harmonic_potentials(s, cochains, unchanged), 128);
+}
+
+Mpfr width(const CertifiedInterval& i) { return i.upper - i.lower; }
 
 }  // namespace
 
@@ -367,4 +377,59 @@ TEST_CASE("certify: torus of revolution enclosure contains the energy Y and the 
   Mpfr slack = (upper - lower) * Mpfr("1e-6");
   CHECK(abs_s(Mpfr(lower - r.bounds.lower(0, 0))) <= slack);
   CHECK(abs_s(Mpfr(upper - r.bounds.upper(0, 0))) <= slack);
+}
+
+TEST_CASE("certify: genus-2 enclosure contains the 512-bit discrete energy Y and Loewner bounds") {
+  // H ⪯ H̃ (the discrete harmonic forms minimise the cotan energy among closed cochains with their
+  // periods), so (H̃_bb⁻¹)_jj ≤ (H_bb⁻¹)_jj ≤ Y_energy,jj ≤ Schur(H)_jj ≤ Schur(H̃)_jj
+  // (proofs/bounds.md, proofs/error-bounds.md §4): the Arb enclosure must contain the independently
+  // computed 512-bit values, and its slack over them is only the double potentials' error.
+  Surface s = genus_surface(2, 6);
+  auto cochains = dual_cochains(s);
+  auto unchanged = [](double x) { return x; };
+  CertifiedEnclosure enc = certify_im_period(s.complex, exact_squared_lengths(s, false), cochains,
+                                             harmonic_potentials(s, cochains, unchanged), 128);
+  REQUIRE(enc.im_diagonal.size() == 2);
+  CHECK(enc.bits == 128);
+  MpfrPrecisionScope scope(512);
+  PeriodResult<Mpfr> r = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains);
+  for (int j = 0; j < 2; ++j) {
+    const CertifiedInterval& c = enc.im_diagonal[j];
+    const Mpfr& y = r.method("energy").omega.im(j, j);
+    MESSAGE("Y_" << j << j << " in [" << to_decimal(c.lower, 30) << ", " << to_decimal(c.upper, 30) << "], energy "
+                 << to_decimal(y, 30));
+    CHECK(c.lower <= r.bounds.lower(j, j));
+    CHECK(r.bounds.lower(j, j) <= y);
+    CHECK(y <= r.bounds.upper(j, j));
+    CHECK(r.bounds.upper(j, j) <= c.upper);
+    CHECK(r.bounds.lower(j, j) - c.lower < width(c) * Mpfr("1e-12"));
+    CHECK(c.upper - r.bounds.upper(j, j) < width(c) * Mpfr("1e-12"));
+  }
+  // The Gram balls contain the 512-bit discrete H only from above on the diagonal (H ⪯ H̃).
+  for (int k = 0; k < 4; ++k) CHECK(r.H(k, k) <= enc.gram[k][k].upper);
+}
+
+TEST_CASE("certify: flat torus widths shrink as the potentials get more accurate, all contain Im tau = 1") {
+  // On a flat torus Y_poly = Im τ exactly and the Loewner gap is quadratic in the potentials' error:
+  // f = 0 (the integer cochains themselves), f rounded to float, f at double.
+  Surface s = flat_torus("1/2", "1", 24, 16);
+  auto cochains = dual_cochains(s);
+  std::vector<Rational> sq = exact_lengths_for(s, true);
+  auto zero = [](double) { return 0.0; };
+  auto to_float = [](double x) { return static_cast<double>(static_cast<float>(x)); };
+  auto same = [](double x) { return x; };
+  CertifiedEnclosure e0 = certify_im_period(s.complex, sq, cochains, harmonic_potentials(s, cochains, zero), 128);
+  CertifiedEnclosure e1 = certify_im_period(s.complex, sq, cochains, harmonic_potentials(s, cochains, to_float), 128);
+  CertifiedEnclosure e2 = certify_im_period(s.complex, sq, cochains, harmonic_potentials(s, cochains, same), 128);
+  MpfrPrecisionScope scope(128);
+  const Mpfr one = 1;
+  for (const CertifiedEnclosure* e : {&e0, &e1, &e2}) {
+    REQUIRE(e->im_diagonal.size() == 1);
+    CHECK(e->im_diagonal[0].lower <= one);
+    CHECK(one <= e->im_diagonal[0].upper);
+  }
+  const Mpfr w0 = width(e0.im_diagonal[0]), w1 = width(e1.im_diagonal[0]), w2 = width(e2.im_diagonal[0]);
+  MESSAGE("widths: f = 0 " << to_decimal(w0, 4) << ", float " << to_decimal(w1, 4) << ", double " << to_decimal(w2, 4));
+  CHECK(w1 < w0 * Mpfr("1e-6"));
+  CHECK(w2 < w1 * Mpfr("1e-6"));
 }
