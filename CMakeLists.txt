@@ -57,7 +57,7 @@ if(PM_HAVE_CHOLMOD)
 endif()
 
 # Arb is private to solve/certify.cpp (no installed header includes it); pm_solve is static, so the
-# export still links it for consumers ($<LINK_ONLY:...>).
+# export still lists the two libraries in its INTERFACE_LINK_LIBRARIES for consumers to link.
 target_include_directories(pm_solve PRIVATE ${ARB_INCLUDE_DIR})
 target_link_libraries(pm_solve PRIVATE ${ARB_LIBRARY} ${FLINT_LIBRARY})
 
