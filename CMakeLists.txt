@@ -47,6 +47,7 @@ pm_module(pipeline  DEPS core mesh homology topology solve forms period reduce g
 pm_module(extrapolate DEPS core solve reduce)
 pm_module(api       DEPS core mesh homology topology solve forms period reduce generate doubling pipeline)
 pm_module(json      DEPS api reduce extrapolate)  # nlohmann-json3-dev, private to json.cpp
+pm_module(study     DEPS api extrapolate generate reduce)
 
 target_link_libraries(pm_core PUBLIC Eigen3::Eigen Boost::headers PkgConfig::MPFR PkgConfig::GMP quadmath)
 if(PM_HAVE_CHOLMOD)

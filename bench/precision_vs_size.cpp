@@ -4,7 +4,7 @@
 // different precisions are directly comparable. bench/precision_vs_size.sh drives it over the
 // sizes; results, plots and findings are in bench/RESULTS.md ("Precision against size"). The
 // same study on any mesh, by midpoint subdivision and through the typed API, is the command
-// `periodmatrix study MESH --out DIR` (apps/cmd_study.cpp); both measure with pm::max_entry_difference.
+// `periodmatrix study MESH --out DIR` (lib/study); both measure with pm::max_entry_difference.
 //
 //   bench_precision_vs_size torus <n_v>                 torus_of_revolution(2, 1, 2 n_v, n_v)
 //   bench_precision_vs_size genus <g> <resolution>      genus_surface(g, resolution)
