@@ -30,10 +30,9 @@ const char* kStudyUsage = R"(usage: periodmatrix study MESH [--precisions 24,53,
 The conditioning study on your own mesh: how the rounding error of the period matrix at each precision
 compares with the discretisation error, as the mesh is refined by midpoint subdivision.
 
-  --precisions LIST   comma-separated precisions; a number p (24..2048) is MPFR with at least p bits
-                      (so "53" is 53-bit arithmetic throughout, the same solver path as every other p;
-                      the CSV's effective_bits says what MPFR ran, e.g. 55 for 53), or double,
-                      long-double, float128 (the hardware types). Default 24,53,64,113,256.
+  --precisions LIST   comma-separated precisions; a number p (24..2048) is MPFR at exactly p bits (so
+                      "53" is 53-bit arithmetic throughout, on the same solver path as every other p),
+                      or double, long-double, float128 (the hardware types). Default 24,53,64,113,256.
   --levels K          levels 0..K: MESH and its K midpoint subdivisions (4x the faces each), 1..6;
                       default 2. Cost: every level runs each precision and its 2p reference.
   --out DIR           writes DIR/study.csv, DIR/study.gp and DIR/study.png (gnuplot); created if absent

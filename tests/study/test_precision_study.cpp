@@ -73,9 +73,9 @@ TEST_CASE("study: the rounding error is the distance of two analyze runs, and ag
     const double against_4p = to_double(max_entry_difference(omega_p, omega_at(fine, c.four_times)));
     CHECK(std::fabs(r.rounding - against_4p) <= 1e-6 * against_4p);
   }
-  // Hardware double and MPFR at 53 bits are different computations with errors of one size.
-  CHECK(study.row(1, 1).rounding != study.row(2, 1).rounding);
-  CHECK(study.row(2, 1).rounding < 100 * study.row(1, 1).rounding);
+  // Hardware double and MPFR at exactly 53 bits: rounding errors of one size.
+  CHECK(study.row(2, 1).rounding < 10 * study.row(1, 1).rounding);
+  CHECK(study.row(1, 1).rounding < 10 * study.row(2, 1).rounding);
   CHECK(study.row(0, 1).rounding > 1e6 * study.row(1, 1).rounding);
 }
 
