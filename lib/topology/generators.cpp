@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <queue>
 #include <string>
@@ -99,6 +101,33 @@ class VertexHeap {
   std::vector<int> pos_;   // index in heap_, or -1
   std::vector<int> heap_;
 };
+
+struct WeightedEdge {
+  double weight;
+  int edge;
+};
+
+/// Sorts by decreasing weight, equal weights keeping their order: the order of std::sort by
+/// (weight descending, edge ascending) when the edges come in increasing order. Weights are
+/// positive and finite, so their IEEE bit patterns order like the values; a stable LSD radix sort
+/// (8 bits a pass, passes where every key has the same byte skipped) on the complemented patterns.
+void sort_by_decreasing_weight(std::vector<WeightedEdge>& items) {
+  const std::size_t n = items.size();
+  auto key = [](const WeightedEdge& x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x.weight, sizeof bits);
+    return ~bits;
+  };
+  std::vector<WeightedEdge> other = large_vector<WeightedEdge>(n);
+  for (int shift = 0; shift < 64; shift += 8) {
+    std::size_t count[257] = {};
+    for (const WeightedEdge& x : items) ++count[((key(x) >> shift) & 0xff) + 1];
+    if (n == 0 || std::find(count + 1, count + 257, n) != count + 257) continue;  // one byte value: order kept
+    for (int b = 0; b < 256; ++b) count[b + 1] += count[b];
+    for (const WeightedEdge& x : items) other[count[(key(x) >> shift) & 0xff]++] = x;
+    items.swap(other);
+  }
+}
 
 int genus_of(const Complex& c) {
   int chi = c.euler_characteristic();
@@ -245,16 +274,15 @@ GeneratorSystem greedy_generators(const Complex& c, const std::vector<double>& l
   for (int v = 0; v < V; ++v)
     if (t.parent_halfedge[v] >= 0) in_tree[c.he_edge[t.parent_halfedge[v]]] = 1;
   // Maximum-weight spanning tree of the dual graph on the edges not in T (Kruskal).
-  std::vector<std::pair<double, int>> candidates;  // (loop length, edge)
+  std::vector<WeightedEdge> candidates;  // (loop length, edge), edges increasing
   reserve_large(candidates, std::max(0, E - V + 1));
   for (int e = 0; e < E; ++e)
-    if (!in_tree[e]) candidates.emplace_back(dist[c.edge_tail(e)] + len[e] + dist[c.edge_head(e)], e);
-  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first > b.first : a.second < b.second;
-  });
+    if (!in_tree[e]) candidates.push_back({dist[c.edge_tail(e)] + len[e] + dist[c.edge_head(e)], e});
+  sort_by_decreasing_weight(candidates);
   UnionFind faces(c.num_faces());
   std::vector<char> is_cotree(E, 0);
-  for (auto [weight, e] : candidates) {
+  for (const WeightedEdge& we : candidates) {
+    const int e = we.edge;
     int h = c.edge_halfedge[e];
     if (faces.unite(Complex::face(h), Complex::face(c.he_twin[h]))) is_cotree[e] = 1;
   }
