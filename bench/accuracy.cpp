@@ -43,7 +43,7 @@ constexpr double kPi = 3.14159265358979323846;
 using cplx = std::complex<double>;
 
 /// τ moved to the fundamental domain, and M ∈ SL(2, Z) in the convention of
-/// pm::symplectic_action: (a'; b') = M (a; b), M = [[A, B], [C, D]], τ' = (C + D τ)/(A + B τ).
+/// pm::apply_symplectic: (a'; b') = M (a; b), M = [[A, B], [C, D]], τ' = (C + D τ)/(A + B τ).
 struct Reduction {
   cplx tau;
   pm::IntMatrix M;

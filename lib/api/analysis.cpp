@@ -14,7 +14,7 @@
 #include "period/error_estimate.hpp"
 #include "period/period_matrix.hpp"
 #include "pipeline/precision_analysis.hpp"
-#include "pipeline/real_basis.hpp"
+#include "doubling/real_basis.hpp"
 #include "topology/symplectic.hpp"
 #include "topology/walk.hpp"
 
@@ -295,13 +295,7 @@ BasisStage period_basis(const Surface& s, const DoubledSurface* d, const Analysi
                   "--cycles");
     }
   } else if (d && d->input_genus == 0) {
-    std::vector<Walk> walks;
-    for (const auto& w : adapted_cycles_genus0(*d)) {
-      Walk ww;
-      for (auto [e, dir] : w) ww.push_back(WalkStep{e, dir});
-      walks.push_back(std::move(ww));
-    }
-    out.basis = symplectic_basis_from_walks(work.complex, walks);
+    out.basis = symplectic_basis_from_walks(work.complex, adapted_cycles_genus0(*d));
     notes.push_back("basis adapted to the mirror involution (a_i = boundary loops, b_i = mirror-symmetric arcs): Re Omega = 0 in exact arithmetic");
   } else if (d) {
     RealSymplecticBasis rb =

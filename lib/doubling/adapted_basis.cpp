@@ -26,7 +26,7 @@ Complex input_copy(const DoubledSurface& d) {
   return c;
 }
 
-std::vector<std::vector<std::pair<int, int>>> adapted_cycles_genus0(const DoubledSurface& d) {
+std::vector<Walk> adapted_cycles_genus0(const DoubledSurface& d) {
   if (d.input_genus != 0)
     throw Error(ErrorCode::usage, "adapted_cycles_genus0 needs a genus-0 input (got genus " +
                                       std::to_string(d.input_genus) + ")");
@@ -34,12 +34,12 @@ std::vector<std::vector<std::pair<int, int>>> adapted_cycles_genus0(const Double
   const Complex copy = input_copy(d);
   const auto loops = boundary_loop_halfedges(copy);
   const int k = static_cast<int>(loops.size());
-  std::vector<std::vector<std::pair<int, int>>> a_cycles, b_cycles;
+  std::vector<Walk> a_cycles, b_cycles;
   if (k <= 1) return {};
 
   for (int i = 0; i + 1 < k; ++i) {
-    std::vector<std::pair<int, int>> walk;
-    for (int h : loops[i]) walk.emplace_back(dc.he_edge[h], dc.sign(h));
+    Walk walk;
+    for (int h : loops[i]) walk.push_back(WalkStep{dc.he_edge[h], dc.sign(h)});
     a_cycles.push_back(std::move(walk));
   }
 
@@ -65,7 +65,7 @@ std::vector<std::vector<std::pair<int, int>>> adapted_cycles_genus0(const Double
   for (int i = 0; i + 1 < k; ++i) {
     // Multi-source Dijkstra from L_i to the first vertex of L_{k-1} popped.
     std::vector<double> dist(V, INFINITY);
-    std::vector<std::pair<int, int>> parent_step(V, {-1, 0});  // step arriving at v
+    std::vector<WalkStep> parent_step(V, WalkStep{-1, 0});  // step arriving at v
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
     for (int h : loops[i]) {
@@ -88,25 +88,25 @@ std::vector<std::vector<std::pair<int, int>>> adapted_cycles_genus0(const Double
         double nd = du + std::sqrt(d.surface.edge_sq_lengths[e]);
         if (nd < dist[w]) {
           dist[w] = nd;
-          parent_step[w] = {e, dir};
+          parent_step[w] = WalkStep{e, dir};
           queue.emplace(nd, w);
         }
       }
     }
     if (target < 0) throw Error(ErrorCode::internal, "adapted_cycles_genus0: boundary loops not connected");
-    std::vector<std::pair<int, int>> path;  // P_i from L_i to target
+    Walk path;  // P_i from L_i to target
     for (int v = target; dist[v] > 0;) {
-      auto step = parent_step[v];
+      const WalkStep step = parent_step[v];
       path.push_back(step);
-      v = step.second > 0 ? copy.edge_tail(step.first) : copy.edge_head(step.first);
+      v = step.dir > 0 ? copy.edge_tail(step.edge) : copy.edge_head(step.edge);
     }
     std::reverse(path.begin(), path.end());
-    std::vector<std::pair<int, int>> walk = path;
-    std::vector<std::pair<int, int>> back = mirror_walk(d, path);
-    for (auto it = back.rbegin(); it != back.rend(); ++it) walk.emplace_back(it->first, -it->second);
+    Walk walk = path;
+    const Walk back = reversed_walk(mirror_walk(d, path));
+    walk.insert(walk.end(), back.begin(), back.end());
     b_cycles.push_back(std::move(walk));
   }
-  std::vector<std::vector<std::pair<int, int>>> out = std::move(a_cycles);
+  std::vector<Walk> out = std::move(a_cycles);
   for (auto& b : b_cycles) out.push_back(std::move(b));
   return out;
 }

@@ -20,7 +20,7 @@ namespace pm {
 /// Consequently the period matrix in this basis is purely imaginary (Re Ω = 0).
 /// Throws Error(usage) when the input genus is not 0. k = 1 (a disk, the double a sphere) gives
 /// no walks.
-std::vector<std::vector<std::pair<int, int>>> adapted_cycles_genus0(const DoubledSurface& doubled);
+std::vector<Walk> adapted_cycles_genus0(const DoubledSurface& doubled);
 
 /// The input copy (faces 0..F-1 of the double, vertices and edges of sheet 0) as the open
 /// Δ-complex it came from: same vertex, edge and half-edge numbers as the input complex.

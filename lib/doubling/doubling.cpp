@@ -230,14 +230,13 @@ std::vector<std::int64_t> mirror_chain(const DoubledSurface& d,
   return out;
 }
 
-std::vector<std::pair<int, int>> mirror_walk(const DoubledSurface& d,
-                                             const std::vector<std::pair<int, int>>& walk) {
-  std::vector<std::pair<int, int>> out;
+Walk mirror_walk(const DoubledSurface& d, const Walk& walk) {
+  Walk out;
   out.reserve(walk.size());
   for (auto [e, s] : walk) {
     if (e < 0 || e >= static_cast<int>(d.edge_involution.size()) || (s != 1 && s != -1))
       throw Error(ErrorCode::usage, "mirror_walk: bad step", "edge " + std::to_string(e));
-    out.emplace_back(d.edge_involution[e], s * d.edge_involution_sign[e]);
+    out.push_back(WalkStep{d.edge_involution[e], s * d.edge_involution_sign[e]});
   }
   return out;
 }

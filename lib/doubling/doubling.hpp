@@ -1,5 +1,5 @@
-// periodmatrix: the double of an open surface (seed Algorithm 5) and its mirror involution ι
-// (seed eqs. 36-39), acting on vertices, edges, faces, chains, cochains and walks.
+// periodmatrix: the double of an open surface (Gu, Wang and Yau (2004), Algorithm 5) and its mirror involution ι
+// (Gu, Wang and Yau (2004), eqs. 36-39), acting on vertices, edges, faces, chains, cochains and walks.
 //
 // Construction and numbering (proofs/doubling.md, "Construction"). Input M: V vertices, E edges,
 // F faces; k boundary loops; V_b boundary vertices, E_b boundary edges.
@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/complex.hpp"
+#include "topology/walk.hpp"
 
 namespace pm {
 
@@ -64,7 +65,7 @@ std::vector<std::vector<int>> boundary_loops(const Complex& complex);
 std::vector<std::vector<int>> boundary_loop_halfedges(
     const Complex& complex, const std::vector<std::int64_t>& input_vertex = {});
 
-/// Seed Algorithm 5: glues M to its reversed copy along the boundary (numbering above).
+/// Gu, Wang and Yau (2004), Algorithm 5: glues M to its reversed copy along the boundary (numbering above).
 /// Preconditions: `open_surface` is a connected orientable validated surface with boundary.
 /// Throws Error(usage) for a closed input (nothing to double; the caller uses it as is), a
 /// disconnected or non-orientable one, or an isolated vertex; Error(boundary_not_simple, ...,
@@ -82,7 +83,7 @@ std::vector<T> pull_back_edge_values(const DoubledSurface& d, const std::vector<
   return out;
 }
 
-/// Pull-back of a 1-cochain by ι (seed eq. 38, written with orientation signs):
+/// Pull-back of a 1-cochain by ι (Gu, Wang and Yau (2004), eq. 38, written with orientation signs):
 /// (ι*ω)(e) = edge_involution_sign[e] · ω(edge_involution[e]). ω: [E2]. ι* is an involution and
 /// commutes with the coboundaries when 0-cochains pull back by (ι*u)(v) = u(ι v) and 2-cochains by
 /// (ι*σ)(f) = -σ(face_involution[f]) (proofs/doubling.md, "Involution on cochains").
@@ -98,7 +99,7 @@ std::vector<T> pull_back_cochain(const DoubledSurface& d, const std::vector<T>& 
   return out;
 }
 
-/// Symmetric part ½(ω + ι*ω) (ι*-invariant; the seed's "symmetric forms", eq. 37, are exactly
+/// Symmetric part ½(ω + ι*ω) (ι*-invariant; Gu, Wang and Yau's (2004) "symmetric forms", eq. 37, are exactly
 /// the forms with ι*ω = ω). T must allow division by 2 (a floating scalar or Rational).
 template <class T>
 std::vector<T> symmetric_part(const DoubledSurface& d, const std::vector<T>& omega) {
@@ -121,11 +122,10 @@ std::vector<T> antisymmetric_part(const DoubledSurface& d, const std::vector<T>&
 std::vector<std::int64_t> mirror_chain(const DoubledSurface& d,
                                        const std::vector<std::int64_t>& edge_chain);
 
-/// The mirror of a walk given as (edge, dir) steps on the double: step (e, s) becomes
+/// The mirror of a walk on the double: step (e, s) becomes
 /// (ι(e), s · sign_e). A closed walk maps to a closed walk through the mirrored vertices, and
 /// chain(mirror_walk(w)) = mirror_chain(chain(w)).
-std::vector<std::pair<int, int>> mirror_walk(const DoubledSurface& d,
-                                             const std::vector<std::pair<int, int>>& walk);
+Walk mirror_walk(const DoubledSurface& d, const Walk& walk);
 
 /// The mirror of a vertex sequence (ι applied to each vertex).
 std::vector<int> mirror_vertices(const DoubledSurface& d, const std::vector<int>& vertices);

@@ -1,4 +1,4 @@
-// periodmatrix: punching small holes at feature points (seed Section 6.3), before doubling.
+// periodmatrix: punching small holes at feature points (Gu, Wang and Yau (2004), Section 6.3), before doubling.
 #pragma once
 #include <vector>
 

@@ -206,8 +206,8 @@ std::pair<int, ExactInteger> bareiss(DenseIntMatrix m) {
     ++rank;
   }
   ExactInteger det = 0;
-  if (R == C && rank == R) det = sign * m(R - 1, C - 1);
   if (R == 0 && C == 0) det = 1;
+  else if (R == C && rank == R) det = sign * m(R - 1, C - 1);
   return {rank, det};
 }
 }  // namespace

@@ -10,7 +10,7 @@
 #include "forms/intrinsic_delaunay.hpp"
 #include "forms/star_wedge.hpp"
 #include "forms/wedge.hpp"
-#include "period/symmetric_eigen.hpp"
+#include "solve/symmetric_eigen.hpp"
 #include "solve/scalar.hpp"
 
 namespace pm {
@@ -39,15 +39,6 @@ Mat<T> symmetric_function(const Mat<T>& A, F f) {
     D(i, i) = f(l);
   }
   return V * D * V.transpose();
-}
-
-template <class T>
-std::vector<T> symmetric_eigenvalues(const Mat<T>& A) {
-  std::vector<T> out;
-  if (A.rows() == 0) return out;
-  SymmetricEigen<T> es = symmetric_eigen<T>(A);
-  for (Eigen::Index i = 0; i < A.rows(); ++i) out.push_back(es.values(i));
-  return out;
 }
 
 template <class T>
@@ -83,15 +74,6 @@ PeriodMatrix<T> complex_right_divide(const Mat<T>& Nr, const Mat<T>& Ni, const M
   Mat<T> U = solve_general<T>(A, B, "complex normalisation A + iB");
   return PeriodMatrix<T>{U.topRows(g).transpose(), U.bottomRows(g).transpose()};
 }
-
-template <class T>
-Mat<T> to_scalar(const IntMatrix& M) {
-  Mat<T> R(M.rows(), M.cols());
-  for (Eigen::Index i = 0; i < M.rows(); ++i)
-    for (Eigen::Index j = 0; j < M.cols(); ++j) R(i, j) = T(static_cast<long long>(M(i, j)));
-  return R;
-}
-
 
 template <class T>
 PeriodMatrix<T> method_by_name(const std::string& name, const Mat<T>& H, const Mat<T>& W) {
@@ -176,17 +158,8 @@ PmMatrix<T> gram_of_period_matrix(const PeriodMatrix<T>& omega) {
 }
 
 template <class T>
-PeriodMatrix<T> symplectic_action(const IntMatrix& M, const PeriodMatrix<T>& omega) {
-  const Eigen::Index g = omega.re.rows();
-  Mat<T> Mt = to_scalar<T>(M);
-  Mat<T> A = Mt.topLeftCorner(g, g), B = Mt.topRightCorner(g, g);
-  Mat<T> C = Mt.bottomLeftCorner(g, g), D = Mt.bottomRightCorner(g, g);
-  return complex_right_divide<T>(C + D * omega.re, D * omega.im, A + B * omega.re, B * omega.im);
-}
-
-template <class T>
 PmMatrix<T> transform_gram(const IntMatrix& M, const PmMatrix<T>& H) {
-  Mat<T> Minv = to_scalar<T>(symplectic_inverse(M));
+  Mat<T> Minv = to_real<T>(symplectic_inverse(M));
   return Minv.transpose() * H * Minv;
 }
 
@@ -271,7 +244,7 @@ MethodResult<T> evaluate_method(const std::string& name, const PmMatrix<T>& H,
   for (size_t t = 0; t < used; ++t) {
     const IntMatrix& M = test_set[t];
     PeriodMatrix<T> moved = method_by_name<T>(name, transform_gram<T>(M, H), transform_gram<T>(M, W));
-    PeriodMatrix<T> acted = symplectic_action<T>(M, r.omega);
+    PeriodMatrix<T> acted = apply_symplectic<T>(M, r.omega, Symmetrise::no);
     T defect = std::max(max_abs<T>(Mat<T>(moved.re - acted.re)), max_abs<T>(Mat<T>(moved.im - acted.im)));
     if (defect > d.covariance_defect) d.covariance_defect = defect;
   }
@@ -405,7 +378,6 @@ PeriodResult<T> compute_period_matrices(const Complex& complex, const std::vecto
   template PeriodMatrix<T> period_gwy_closed_form<T>(const PmMatrix<T>&);                        \
   template PeriodMatrix<T> period_energy_genus1<T>(const PmMatrix<T>&);                          \
   template PmMatrix<T> gram_of_period_matrix<T>(const PeriodMatrix<T>&);                         \
-  template PeriodMatrix<T> symplectic_action<T>(const IntMatrix&, const PeriodMatrix<T>&);       \
   template PmMatrix<T> transform_gram<T>(const IntMatrix&, const PmMatrix<T>&);                  \
   template PeriodBounds<T> period_bounds<T>(const PmMatrix<T>&);                                 \
   template MethodResult<T> evaluate_method<T>(const std::string&, const PmMatrix<T>&,            \

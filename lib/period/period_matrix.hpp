@@ -20,13 +20,11 @@
 namespace pm {
 
 template <class T>
-using PmMatrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+using PmMatrix = RealMatrix<T>;
 
-/// Ω = re + i·im, both g×g.
+/// Ω = re + i·im, both g×g: the library's one complex-matrix type (reduce/symplectic.hpp).
 template <class T>
-struct PeriodMatrix {
-  PmMatrix<T> re, im;
-};
+using PeriodMatrix = ComplexMatrix<T>;
 
 enum class GwyReading {
   normalised,    ///< reading 1: real combinations x of h with h + i*h having a-periods e_j
@@ -57,10 +55,9 @@ PeriodMatrix<T> period_energy_genus1(const PmMatrix<T>& H);
 template <class T>
 PmMatrix<T> gram_of_period_matrix(const PeriodMatrix<T>& omega);
 
-/// New cycles (a'; b') = M (a; b), M = [[A, B], [C, D]] ∈ Sp(2g, Z) (M J Mᵀ = J):
-/// M·Ω = (C + DΩ)(A + BΩ)⁻¹ and the Gram matrices transform as H' = M⁻ᵀ H M⁻¹.
-template <class T>
-PeriodMatrix<T> symplectic_action(const IntMatrix& M, const PeriodMatrix<T>& omega);
+/// New cycles (a'; b') = M (a; b), M = [[A, B], [C, D]] ∈ Sp(2g, Z) (M J Mᵀ = J): Ω moves by
+/// apply_symplectic (reduce/symplectic.hpp), M·Ω = (C + DΩ)(A + BΩ)⁻¹, and the Gram matrices
+/// transform as H' = M⁻ᵀ H M⁻¹.
 template <class T>
 PmMatrix<T> transform_gram(const IntMatrix& M, const PmMatrix<T>& H);
 /// The fixed covariance test set (proofs/period-matrix.md §5): for each i the transvections

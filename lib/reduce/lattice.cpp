@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "homology/integer_matrix.hpp"
 #include "solve/scalar.hpp"
 
 namespace pm {
@@ -12,24 +13,10 @@ namespace pm {
 BigInt exact_determinant(const IntMatrix& M) {
   const int n = static_cast<int>(M.rows());
   if (M.cols() != n) throw Error(ErrorCode::internal, "exact_determinant: not square");
-  if (n == 0) return 1;
-  std::vector<std::vector<BigInt>> a(n, std::vector<BigInt>(n));
+  DenseIntMatrix d(n, n);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) a[i][j] = BigInt(static_cast<long long>(M(i, j)));
-  BigInt prev = 1, sign = 1;
-  for (int k = 0; k < n - 1; ++k) {
-    if (a[k][k] == 0) {
-      int p = k + 1;
-      while (p < n && a[p][k] == 0) ++p;
-      if (p == n) return 0;
-      std::swap(a[p], a[k]);
-      sign = -sign;
-    }
-    for (int i = k + 1; i < n; ++i)
-      for (int j = k + 1; j < n; ++j) a[i][j] = (a[i][j] * a[k][k] - a[i][k] * a[k][j]) / prev;
-    prev = a[k][k];
-  }
-  return sign * a[n - 1][n - 1];
+    for (int j = 0; j < n; ++j) d(i, j) = static_cast<long long>(M(i, j));
+  return determinant(d);
 }
 
 bool is_primitive_system(const IntMatrix& columns) {
@@ -229,49 +216,7 @@ IntMatrix minkowski_reduce(const RealMatrix<T>& G, int max_exact_dimension) {
   return multiply_exact(U0, chosen);
 }
 
-template <class T>
-std::vector<T> symmetric_eigenvalues(const RealMatrix<T>& A0) {
-  const int n = static_cast<int>(A0.rows());
-  RealMatrix<T> A = (A0 + A0.transpose()) / T(2);
-  T total = 0;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) total += A(i, j) * A(i, j);
-  const T u = unit_roundoff<T>();
-  const T threshold = total * u * u;
-  for (int sweep = 0;; ++sweep) {
-    T off = 0;
-    for (int p = 0; p < n; ++p)
-      for (int q = p + 1; q < n; ++q) off += A(p, q) * A(p, q);
-    if (off <= threshold) break;
-    if (sweep >= 100) throw Error(ErrorCode::numerical_failure, "Jacobi eigenvalues: no convergence");
-    for (int p = 0; p < n; ++p)
-      for (int q = p + 1; q < n; ++q) {
-        if (A(p, q) == 0) continue;
-        T theta = (A(q, q) - A(p, p)) / (2 * A(p, q));
-        T t = T(1) / (abs_s(theta) + sqrt_s(theta * theta + 1));
-        if (theta < 0) t = -t;
-        T c = T(1) / sqrt_s(t * t + 1), s = t * c;
-        for (int k = 0; k < n; ++k) {  // columns p, q
-          T akp = A(k, p), akq = A(k, q);
-          A(k, p) = c * akp - s * akq;
-          A(k, q) = s * akp + c * akq;
-        }
-        for (int k = 0; k < n; ++k) {  // rows p, q
-          T apk = A(p, k), aqk = A(q, k);
-          A(p, k) = c * apk - s * aqk;
-          A(q, k) = s * apk + c * aqk;
-        }
-        A(p, q) = A(q, p) = 0;
-      }
-  }
-  std::vector<T> ev(n);
-  for (int i = 0; i < n; ++i) ev[i] = A(i, i);
-  std::sort(ev.begin(), ev.end());
-  return ev;
-}
-
 #define PM_X(T)                                                                          \
-  template std::vector<T> symmetric_eigenvalues<T>(const RealMatrix<T>&);                \
   template std::vector<IntVector> short_vectors<T>(const RealMatrix<T>&, const T&,       \
                                                    std::size_t);                         \
   template IntMatrix lll_reduce<T>(const RealMatrix<T>&);                                \

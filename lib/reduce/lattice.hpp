@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "reduce/symplectic.hpp"
+#include "solve/symmetric_eigen.hpp"  // symmetric_eigenvalues
 
 namespace pm {
 
@@ -36,14 +37,7 @@ IntMatrix minkowski_reduce(const RealMatrix<T>& G, int max_exact_dimension = 4);
 /// is 1). Exact.
 bool is_primitive_system(const IntMatrix& columns);
 
-/// Eigenvalues of a real symmetric n×n matrix, ascending, by cyclic Jacobi rotations (Eigen's
-/// SelfAdjointEigenSolver does not compile on the Boost scalars: it needs NumTraits::infinity).
-/// Sweeps until the off-diagonal mass is below (u·‖A‖_F)²; at most 100 sweeps, then
-/// Error(numerical_failure).
-template <class T>
-std::vector<T> symmetric_eigenvalues(const RealMatrix<T>& A);
-
-/// Exact determinant of a square integer matrix (big integers; Bareiss).
+/// Exact determinant of a square integer matrix (the one Bareiss kernel, homology determinant).
 BigInt exact_determinant(const IntMatrix& M);
 
 }  // namespace pm

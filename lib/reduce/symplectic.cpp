@@ -132,7 +132,7 @@ RealMatrix<T> to_real(const IntMatrix& M) {
 
 template <class T>
 ComplexMatrix<T> apply_symplectic(const IntMatrix& M, const RealMatrix<T>& re,
-                                  const RealMatrix<T>& im) {
+                                  const RealMatrix<T>& im, Symmetrise symmetrise) {
   const int g = static_cast<int>(re.rows());
   if (re.cols() != g || im.rows() != g || im.cols() != g || M.rows() != 2 * g ||
       M.cols() != 2 * g)
@@ -162,6 +162,11 @@ ComplexMatrix<T> apply_symplectic(const IntMatrix& M, const RealMatrix<T>& re,
         throw Error(ErrorCode::numerical_failure, "apply_symplectic: non-finite result");
   RealMatrix<T> wr = z.block(0, 0, g, g).transpose(), wi = z.block(g, 0, g, g).transpose();
   ComplexMatrix<T> out;
+  if (symmetrise == Symmetrise::no) {
+    out.re = wr;
+    out.im = wi;
+    return out;
+  }
   out.re = (wr + wr.transpose()) / T(2);
   out.im = (wi + wi.transpose()) / T(2);
   return out;
@@ -188,7 +193,7 @@ RealMatrix<T> riemann_form(const ComplexMatrix<T>& omega) {
 #define PM_X(T)                                                                               \
   template RealMatrix<T> to_real<T>(const IntMatrix&);                                        \
   template ComplexMatrix<T> apply_symplectic<T>(const IntMatrix&, const RealMatrix<T>&,       \
-                                                const RealMatrix<T>&);                        \
+                                                const RealMatrix<T>&, Symmetrise);            \
   template RealMatrix<T> riemann_form<T>(const ComplexMatrix<T>&);
 PM_INSTANTIATE_FLOAT_SCALARS(PM_X)
 #undef PM_X

@@ -56,15 +56,22 @@ IntMatrix quasi_inversion_transform(int g);
 /// otherwise.
 IntMatrix unimodular_inverse(const IntMatrix& U);
 
-/// M·Ω = (C + DΩ)(A + BΩ)⁻¹ evaluated in T (complex solve as a real 2g×2g system with partial
-/// pivoting), symmetrised as (W + Wᵀ)/2. Shapes: M 2g×2g, re/im g×g. Throws
-/// Error(numerical_failure) when A + BΩ is singular to working precision.
+/// Whether apply_symplectic returns (W + Wᵀ)/2 (period matrices, which are symmetric) or W itself
+/// (a method whose Ω is not exactly symmetric, e.g. Gu, Wang and Yau's, in the covariance test).
+enum class Symmetrise { yes, no };
+
+/// M·Ω = (C + DΩ)(A + BΩ)⁻¹ evaluated in T (complex solve as a real 2g×2g system with full
+/// pivoting), symmetrised as (W + Wᵀ)/2 unless told not to. The one Sp(2g, Z) action of the
+/// library (compare, Siegel reduction, extrapolation, the period covariance diagnostic). Shapes:
+/// M 2g×2g, re/im g×g. Throws Error(numerical_failure) when A + BΩ is singular to working
+/// precision.
 template <class T>
 ComplexMatrix<T> apply_symplectic(const IntMatrix& M, const RealMatrix<T>& re,
-                                  const RealMatrix<T>& im);
+                                  const RealMatrix<T>& im, Symmetrise symmetrise = Symmetrise::yes);
 template <class T>
-ComplexMatrix<T> apply_symplectic(const IntMatrix& M, const ComplexMatrix<T>& omega) {
-  return apply_symplectic<T>(M, omega.re, omega.im);
+ComplexMatrix<T> apply_symplectic(const IntMatrix& M, const ComplexMatrix<T>& omega,
+                                  Symmetrise symmetrise = Symmetrise::yes) {
+  return apply_symplectic<T>(M, omega.re, omega.im, symmetrise);
 }
 
 /// The Riemann form Q(Ω) (2g×2g, symmetric positive definite when Y > 0); see the header comment.

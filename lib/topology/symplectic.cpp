@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "homology/integer_matrix.hpp"
 #include "topology/detail.hpp"
 #include "topology/generators.hpp"
 
@@ -88,27 +89,9 @@ IntRowMatrix symplectic_j(int g) {
 }
 
 BigInt exact_determinant(const IntRowMatrix& m) {
-  const size_t n = m.size();
-  if (n == 0) return 1;
-  std::vector<std::vector<BigInt>> a(n, std::vector<BigInt>(n));
-  for (size_t i = 0; i < n; ++i) {
-    if (m[i].size() != n) throw Error(ErrorCode::usage, "exact_determinant: matrix not square");
-    for (size_t j = 0; j < n; ++j) a[i][j] = m[i][j];
-  }
-  BigInt sign = 1, prev = 1;
-  for (size_t k = 0; k + 1 < n; ++k) {
-    if (a[k][k] == 0) {
-      size_t p = k + 1;
-      while (p < n && a[p][k] == 0) ++p;
-      if (p == n) return 0;
-      std::swap(a[k], a[p]);
-      sign = -sign;
-    }
-    for (size_t i = k + 1; i < n; ++i)
-      for (size_t j = k + 1; j < n; ++j) a[i][j] = (a[i][j] * a[k][k] - a[i][k] * a[k][j]) / prev;
-    prev = a[k][k];
-  }
-  return sign * a[n - 1][n - 1];
+  for (const auto& row : m)
+    if (row.size() != m.size()) throw Error(ErrorCode::usage, "exact_determinant: matrix not square");
+  return determinant(DenseIntMatrix::from_rows(m));
 }
 
 IntRowMatrix symplectic_change_of_basis(const IntRowMatrix& C) {

@@ -34,7 +34,7 @@ using IntRowMatrix = std::vector<std::vector<std::int64_t>>;
 /// The standard symplectic matrix J = [[0, I_g], [-I_g, 0]] ([2g×2g]).
 IntRowMatrix symplectic_j(int genus);
 
-/// Exact determinant of an integer square matrix (Bareiss, GMP).
+/// Exact determinant of an integer square matrix (the one Bareiss kernel, homology determinant).
 BigInt exact_determinant(const IntRowMatrix& m);
 
 /// For an alternating unimodular integer matrix C ([2g×2g]), an integer P with Pᵀ C P = J, by

@@ -16,7 +16,7 @@
 #include "generate/reference_surfaces.hpp"
 #include "mesh/load.hpp"
 #include "period/period_matrix.hpp"
-#include "pipeline/real_basis.hpp"
+#include "doubling/real_basis.hpp"
 #include "reduce/compare.hpp"
 #include "topology/symplectic.hpp"
 #include "../test_support.hpp"
@@ -41,13 +41,7 @@ PeriodMatrix<double> omega_closed(const Surface& s) {
 /// Ω of the double of a genus-0 open surface in the mirror-adapted basis (energy method).
 PeriodResult<double> periods_of_double_genus0(const Surface& open) {
   DoubledSurface d = double_surface(open);
-  std::vector<Walk> walks;
-  for (const auto& w : adapted_cycles_genus0(d)) {
-    Walk ww;
-    for (auto [e, dir] : w) ww.push_back(WalkStep{e, dir});
-    walks.push_back(std::move(ww));
-  }
-  SymplecticBasis basis = symplectic_basis_from_walks(d.surface.complex, walks);
+  SymplecticBasis basis = symplectic_basis_from_walks(d.surface.complex, adapted_cycles_genus0(d));
   REQUIRE(basis.canonical);
   std::vector<double> sq = pull_back_edge_values(d, squared_lengths<double>(open));
   return compute_period_matrices<double>(d.surface.complex, sq, basis.dual_cochains);

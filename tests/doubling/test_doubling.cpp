@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "doubling/adapted_basis.hpp"
 #include "doubling/doubling.hpp"
+#include "topology/walk.hpp"
 
 using namespace pm;
 
@@ -82,24 +83,6 @@ std::int64_t pairing(const std::vector<std::int64_t>& w, const std::vector<std::
   std::int64_t s = 0;
   for (size_t e = 0; e < w.size(); ++e) s += w[e] * chain[e];
   return s;
-}
-
-int step_halfedge(const Complex& c, std::pair<int, int> step) {
-  int h = c.edge_halfedge[step.first];
-  return step.second > 0 ? h : c.he_twin[h];
-}
-
-bool is_closed_walk(const Complex& c, const std::vector<std::pair<int, int>>& w) {
-  if (w.empty()) return false;
-  for (size_t i = 0; i < w.size(); ++i)
-    if (c.head(step_halfedge(c, w[i])) != c.tail(step_halfedge(c, w[(i + 1) % w.size()]))) return false;
-  return true;
-}
-
-std::vector<std::int64_t> walk_chain(const Complex& c, const std::vector<std::pair<int, int>>& w) {
-  std::vector<std::int64_t> chain(c.num_edges(), 0);
-  for (auto [e, s] : w) chain[e] += s;
-  return chain;
 }
 
 /// Everything proofs/doubling.md claims about the double of `input` (genus g, k loops).
@@ -227,8 +210,8 @@ DoubledSurface check_double(const Surface& input, int g, int k) {
   // Closed cochain -> closed cochain: ι* of a coboundary plus the symmetric parts of one face.
   // Mirror of a face walk is a closed walk with the mirrored vertices.
   for (int f = 0; f < dc.num_faces(); ++f) {
-    std::vector<std::pair<int, int>> walk;
-    for (int i = 0; i < 3; ++i) walk.emplace_back(dc.he_edge[3 * f + i], dc.sign(3 * f + i));
+    Walk walk;
+    for (int i = 0; i < 3; ++i) walk.push_back(WalkStep{dc.he_edge[3 * f + i], dc.sign(3 * f + i)});
     auto mw = mirror_walk(d, walk);
     CHECK(is_closed_walk(dc, mw));
     CHECK(walk_chain(dc, mw) == mirror_chain(d, walk_chain(dc, walk)));

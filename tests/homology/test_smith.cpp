@@ -299,3 +299,17 @@ TEST_CASE("smith: closed ±1 blocks are eliminated fill-free, signs and order ar
     CHECK(multiply(multiply(ks.materialize_U(), k.to_dense()), ks.materialize_V()) == ks.materialize_D());
   }
 }
+
+TEST_CASE("determinant: Bareiss against Laplace expansion, and the 0x0 matrix has determinant 1") {
+  CHECK(determinant(DenseIntMatrix(0, 0)) == 1);
+  Draw draw(7);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + trial % 5;
+    Grid m(n, std::vector<std::int64_t>(n));
+    for (auto& row : m)
+      for (auto& x : row) x = draw(-4, 4);
+    if (trial % 7 == 0) m[n - 1] = m[0];  // singular
+    CAPTURE(trial);
+    CHECK(determinant(DenseIntMatrix::from_rows(m)) == laplace_det(m));
+  }
+}

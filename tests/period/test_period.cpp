@@ -6,7 +6,7 @@
 #include "core/error.hpp"
 #include "forms/wedge.hpp"
 #include "period/period_matrix.hpp"
-#include "period/symmetric_eigen.hpp"
+#include "solve/symmetric_eigen.hpp"
 #include "solve/cholmod_solver.hpp"
 #include "torus_fixtures.hpp"
 
@@ -139,7 +139,7 @@ TEST_CASE("covariance: energy Ω(M⁻ᵀHM⁻¹) = M·Ω(H) for random Sp(2g,Z) 
       Eigen::MatrixXd H = random_spd(2 * g, rng);
       PeriodMatrix<double> om = period_energy<double>(H);
       PeriodMatrix<double> moved = period_energy<double>(transform_gram<double>(M, H));
-      PeriodMatrix<double> acted = symplectic_action<double>(M, om);
+      PeriodMatrix<double> acted = apply_symplectic<double>(M, om);
       double scale = std::max(max_abs<double>(moved.re), max_abs<double>(moved.im));
       CHECK(omega_distance(moved, acted) < 1e-9 * scale);
       // The diagnostic over the fixed test set is rounding-sized for energy.

@@ -4,6 +4,7 @@
 // most accurate method for these sizes (relative accuracy for definite matrices).
 #pragma once
 #include <Eigen/Dense>
+#include <vector>
 
 namespace pm {
 
@@ -16,8 +17,13 @@ struct SymmetricEigen {
 /// A = V diag(values) Vᵀ for the symmetric part of A (n×n). Sweeps until every off-diagonal
 /// entry is at most 4(n+1)·u times the largest diagonal entry (u = unit roundoff of T), or until
 /// a sweep stops reducing an off-diagonal part already below 10^6 times that; throws
-/// Error(numerical_failure) after 100 sweeps.
+/// Error(numerical_failure) after 100 + 2·bits sweeps (proofs/period-matrix.md §7).
 template <class T>
 SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& A);
+
+/// The eigenvalues of symmetric_eigen(A), ascending (empty for a 0×0 matrix). The one Jacobi
+/// kernel of the library: period bounds and diagnostics, and compare's invariant distance.
+template <class T>
+std::vector<T> symmetric_eigenvalues(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& A);
 
 }  // namespace pm

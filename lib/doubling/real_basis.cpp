@@ -1,4 +1,4 @@
-#include "pipeline/real_basis.hpp"
+#include "doubling/real_basis.hpp"
 
 #include <algorithm>
 #include <cstdlib>

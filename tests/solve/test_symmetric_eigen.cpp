@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "period/symmetric_eigen.hpp"
+#include "solve/symmetric_eigen.hpp"
 #include "solve/scalar.hpp"
 
 using namespace pm;

@@ -1,4 +1,4 @@
-#include "period/symmetric_eigen.hpp"
+#include "solve/symmetric_eigen.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -82,8 +82,18 @@ SymmetricEigen<T> symmetric_eigen(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::
   return r;
 }
 
-#define PM_X(T) \
-  template SymmetricEigen<T> symmetric_eigen<T>(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&);
+template <class T>
+std::vector<T> symmetric_eigenvalues(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& A) {
+  std::vector<T> out;
+  if (A.rows() == 0) return out;
+  SymmetricEigen<T> es = symmetric_eigen<T>(A);
+  for (Eigen::Index i = 0; i < A.rows(); ++i) out.push_back(es.values(i));
+  return out;
+}
+
+#define PM_X(T)                                                                                     \
+  template SymmetricEigen<T> symmetric_eigen<T>(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&); \
+  template std::vector<T> symmetric_eigenvalues<T>(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&);
 PM_INSTANTIATE_FLOAT_SCALARS(PM_X)
 #undef PM_X
 
