@@ -1,12 +1,6 @@
 # The Python package `periodmatrix` (pybind11 over the typed API of lib/api). Built into
 # build/python/periodmatrix/ (PYTHONPATH=build/python) and installed where /usr/bin/python3 finds
 # it (README.md, "Python"). Off when pybind11 or the Python headers are missing.
-# The bindings need the implementation of the typed API (lib/api/analysis.cpp, the api branch);
-# until it is on main the package is skipped, so main builds either way.
-if(NOT EXISTS ${CMAKE_SOURCE_DIR}/lib/api/analysis.cpp)
-  message(STATUS "periodmatrix: Python package skipped (lib/api/analysis.cpp not there yet)")
-  return()
-endif()
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the package is built for")
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)

@@ -431,6 +431,8 @@ void numeric_stages(const Surface& input, const DoubledSurface* d, const Symplec
   a.blas_threads = resolved_blas_threads(po.harmonic.solver);
   po.intrinsic_delaunay = options.intrinsic_delaunay;
   po.keep_harmonic_forms = options.keep_forms || options.error_estimate;
+  // The harmonic stages (factor, solves, condition) reach options.progress, timed from analyze().
+  if (options.progress) po.harmonic.progress = [&clock](std::string_view stage, double) { clock.done(stage); };
   auto t0 = Clock::now();
   PeriodResult<T> r = compute_period_matrices<T>(complex, sq, basis.dual_cochains, po);
   a.timings.total_s = seconds_since(t0);

@@ -7,8 +7,21 @@
 
 namespace pm {
 
+namespace {
+/// 16A² = 2(ab + bc + ca) − (a² + b² + c²) of squared sides a, b, c (exact for Rational).
+template <class T>
+T sixteen_area_squared(const T& a, const T& b, const T& c) {
+  return 2 * (a * b + b * c + c * a) - (a * a + b * b + c * c);
+}
+}  // namespace
+
 template <class T>
 T triangle_area(const T& a2, const T& b2, const T& c2) {
+  if constexpr (is_exact_v<T>) {
+    const T s16 = sixteen_area_squared(a2, b2, c2);
+    if (!(s16 > 0)) return T(0);
+    return sqrt_s(s16, "16A^2 is not a rational square") / 4;
+  }
   T s[3] = {sqrt_s(a2), sqrt_s(b2), sqrt_s(c2)};
   std::sort(s, s + 3, [](const T& x, const T& y) { return x > y; });
   const T& a = s[0];
@@ -36,6 +49,14 @@ Geometry<T> compute_geometry(const Complex& complex, const std::vector<T>& sq_le
     const T& l0 = sq_lengths[complex.he_edge[3 * f]];
     const T& l1 = sq_lengths[complex.he_edge[3 * f + 1]];
     const T& l2 = sq_lengths[complex.he_edge[3 * f + 2]];
+    if constexpr (is_exact_v<T>) {  // name the face whose 4A is irrational
+      const T s16 = sixteen_area_squared(l0, l1, l2);
+      if (s16 > 0 && !exact_rational_sqrt(s16))
+        throw Error(ErrorCode::not_rational,
+                    "16A^2 = " + to_decimal(s16) + " is not a rational square, so the cotangent "
+                    "weights are irrational; use a floating precision",
+                    ErrorElement::face(f));
+    }
     T A = triangle_area(l0, l1, l2);
     if (!(A > 0))
       throw Error(ErrorCode::degenerate_face,
@@ -92,10 +113,12 @@ std::vector<T> squared_lengths(const Surface& surface) {
   return out;
 }
 
-#define PM_X(T)                                                                     \
-  template T triangle_area<T>(const T&, const T&, const T&);                       \
-  template Geometry<T> compute_geometry<T>(const Complex&, const std::vector<T>&); \
-  template std::vector<T> squared_lengths<T>(const Surface&);
+#define PM_X(T)                                               \
+  template T triangle_area<T>(const T&, const T&, const T&); \
+  template Geometry<T> compute_geometry<T>(const Complex&, const std::vector<T>&);
+PM_INSTANTIATE_ALL_SCALARS(PM_X)
+#undef PM_X
+#define PM_X(T) template std::vector<T> squared_lengths<T>(const Surface&);
 PM_INSTANTIATE_FLOAT_SCALARS(PM_X)
 #undef PM_X
 

@@ -113,7 +113,7 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> standard_symplectic(int g) {
   template Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> wedge_matrix<T>(          \
       const Complex&, const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>&);       \
   template Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> standard_symplectic<T>(int);
-PM_INSTANTIATE_FLOAT_SCALARS(PM_X)
+PM_INSTANTIATE_ALL_SCALARS(PM_X)
 #undef PM_X
 
 }  // namespace pm

@@ -10,6 +10,7 @@
 #include "forms/harmonic.hpp"
 #include "period/error_estimate.hpp"
 #include "solve/certify.hpp"
+#include "period/exact_periods.hpp"
 #include "solve/exact.hpp"
 
 namespace pm {

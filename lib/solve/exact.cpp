@@ -71,17 +71,6 @@ Rational parse_exact_rational(const std::string& text) {
   return num / den;
 }
 
-std::optional<Rational> exact_rational_sqrt(const Rational& x) {
-  if (x < 0) return std::nullopt;
-  mpq_srcptr q = x.backend().data();
-  if (!mpz_perfect_square_p(mpq_numref(q)) || !mpz_perfect_square_p(mpq_denref(q)))
-    return std::nullopt;
-  BigInt n, d;
-  mpz_sqrt(n.backend().data(), mpq_numref(q));
-  mpz_sqrt(d.backend().data(), mpq_denref(q));
-  return Rational(n, d);
-}
-
 // ---------------------------------------------------------------------------------------------
 // Exact geometry
 
@@ -129,48 +118,6 @@ std::vector<Rational> exact_squared_lengths(const Surface& surface, bool exact_i
     if (!(sq[e] > 0))
       throw Error(ErrorCode::invalid_length, "exact squared length is not positive", "edge " + std::to_string(e));
   return sq;
-}
-
-std::vector<Rational> exact_cotan_weights(const Complex& complex,
-                                          const std::vector<Rational>& sq_lengths) {
-  if (sq_lengths.size() != static_cast<std::size_t>(complex.num_edges()))
-    throw Error(ErrorCode::usage, "exact_cotan_weights: one squared length per edge expected");
-  std::vector<Rational> w(complex.num_edges(), Rational(0));
-  for (int f = 0; f < complex.num_faces(); ++f) {
-    const Rational& a = sq_lengths[complex.he_edge[3 * f]];
-    const Rational& b = sq_lengths[complex.he_edge[3 * f + 1]];
-    const Rational& c = sq_lengths[complex.he_edge[3 * f + 2]];
-    Rational sixteen_area_sq = 2 * (a * b + b * c + c * a) - (a * a + b * b + c * c);
-    if (!(sixteen_area_sq > 0))
-      throw Error(ErrorCode::degenerate_face, "zero area or violated triangle inequality",
-                  ErrorElement::face(f));
-    std::optional<Rational> four_area = exact_rational_sqrt(sixteen_area_sq);
-    if (!four_area)
-      throw Error(ErrorCode::not_rational,
-                  "16A^2 = " + sixteen_area_sq.str() + " is not a rational square, so the cotangent "
-                  "weights are irrational; use a floating precision",
-                  ErrorElement::face(f));
-    const Rational* l[3] = {&a, &b, &c};
-    for (int i = 0; i < 3; ++i) {
-      // cot of the angle opposite half-edge 3f+i (at corner i+2) = (l_{i+1} + l_{i+2} - l_i)/(4A)
-      Rational cot = (*l[(i + 1) % 3] + *l[(i + 2) % 3] - *l[i]) / *four_area;
-      w[complex.he_edge[3 * f + i]] += cot / 2;
-    }
-  }
-  return w;
-}
-
-std::vector<Rational> exact_cotan_weights(const Surface& surface, bool exact_input) {
-  std::vector<Rational> sq = exact_squared_lengths(surface, exact_input);
-  try {
-    return exact_cotan_weights(surface.complex, sq);
-  } catch (const Error& e) {
-    const ErrorElement& face = e.element();
-    if (face.kind != "face" || face.indices.size() != 1 ||
-        surface.input_face.size() != static_cast<std::size_t>(surface.complex.num_faces()))
-      throw;
-    throw Error(e.code(), e.message(), face.with_indices({surface.input_face[face.indices[0]]}));
-  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -314,72 +261,6 @@ RationalMatrix solve_exact(const RationalMatrix& A, const RationalMatrix& B) {
 // ---------------------------------------------------------------------------------------------
 // Exact periods
 
-Rational exact_wedge_on_face(const Complex& complex, int f, const std::vector<Rational>& x,
-                             const std::vector<Rational>& y) {
-  auto value = [&](const std::vector<Rational>& c, int i) {
-    int h = 3 * f + i;
-    return complex.sign(h) > 0 ? c[complex.he_edge[h]] : Rational(-c[complex.he_edge[h]]);
-  };
-  return (value(x, 0) * value(y, 1) - value(x, 1) * value(y, 0)) / 2;
-}
-
-ExactPeriodData exact_periods(const Complex& complex, const std::vector<Rational>& sq_lengths,
-                              const std::vector<std::vector<long long>>& cochains) {
-  const int E = complex.num_edges(), F = complex.num_faces(), n = static_cast<int>(cochains.size());
-  if (!complex.orientable) throw Error(ErrorCode::non_orientable, "exact periods need an orientable complex");
-  for (int k = 0; k < n; ++k) {
-    if (cochains[k].size() != static_cast<std::size_t>(E))
-      throw Error(ErrorCode::usage, "cochain " + std::to_string(k) + " does not have one value per edge");
-    for (int f = 0; f < F; ++f) {
-      long long s = 0;
-      for (int i = 0; i < 3; ++i) s += complex.sign(3 * f + i) * cochains[k][complex.he_edge[3 * f + i]];
-      if (s != 0)
-        throw Error(ErrorCode::bad_cycles, "cochain " + std::to_string(k) + " is not closed",
-                    ErrorElement::face(f));
-    }
-  }
-  ExactPeriodData out;
-  out.weights = exact_cotan_weights(complex, sq_lengths);
-  std::vector<std::array<int, 2>> edges;
-  std::vector<Rational> edge_weights;
-  for (int e = 0; e < E; ++e)
-    if (complex.edge_tail(e) != complex.edge_head(e)) {
-      edges.push_back({complex.edge_tail(e), complex.edge_head(e)});
-      edge_weights.push_back(out.weights[e]);
-    }
-  ExactLaplacianSolver solver(complex.num_vertices, edges, edge_weights, 0);
-  out.factor_nonzeros = solver.factor_nonzeros();
-  out.max_entry_bits = solver.max_entry_bits();
-  out.harmonic.resize(n);
-  for (int k = 0; k < n; ++k) {
-    // Minimise Σ w (ω + δf)²: (L f)_x = Σ_{tail e = x} w_e ω_e - Σ_{head e = x} w_e ω_e.
-    std::vector<Rational> b(complex.num_vertices, Rational(0));
-    for (int e = 0; e < E; ++e) {
-      Rational t = out.weights[e] * Rational(cochains[k][e]);
-      b[complex.edge_tail(e)] += t;
-      b[complex.edge_head(e)] -= t;
-    }
-    std::vector<Rational> f = solver.solve(b);
-    auto& h = out.harmonic[k];
-    h.resize(E);
-    for (int e = 0; e < E; ++e) h[e] = Rational(cochains[k][e]) + f[complex.edge_head(e)] - f[complex.edge_tail(e)];
-  }
-  out.H = RationalMatrix(n, n);
-  out.W = RationalMatrix(n, n);
-  for (int k = 0; k < n; ++k)
-    for (int l = k; l < n; ++l) {
-      Rational s = 0;
-      for (int e = 0; e < E; ++e) s += out.weights[e] * out.harmonic[k][e] * out.harmonic[l][e];
-      out.H(k, l) = s;
-      out.H(l, k) = s;
-      Rational w = 0;
-      for (int f = 0; f < F; ++f) w += exact_wedge_on_face(complex, f, out.harmonic[k], out.harmonic[l]);
-      out.W(k, l) = w;
-      out.W(l, k) = -w;
-    }
-  out.S = n > 0 ? solve_exact(out.W, out.H) : RationalMatrix();
-  return out;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Genus 1

@@ -1,10 +1,9 @@
 // periodmatrix: the exact rational pipeline (`--precision exact`). Every quantity is a GMP
-// rational (Rational, scalar.hpp): exact squared lengths, exact cotangent weights (which exist
-// iff every face has a rational 4A, proofs/precision.md §4), an exact sparse LDL^T of the pinned
-// Laplacian, exact harmonic forms, the exact Gram matrix H and wedge matrix W (= J for a cochain
-// basis dual to a symplectic basis), S = W^{-1} H, and for genus 1 the closed form of τ
-// (proofs/precision.md §5). Rational sizes grow quickly: practical for small meshes with small
-// rational geometry (toolchain notes).
+// rational (Rational, scalar.hpp): exact squared lengths, an exact sparse LDL^T of the pinned
+// Laplacian, dense rational solves, and for genus 1 the closed form of τ (proofs/precision.md §5).
+// The cotangent weights and the wedge are the generic kernels of lib/forms at T = Rational; the
+// exact period data built from them is period/exact_periods.hpp. Rational sizes grow quickly:
+// practical for small meshes with small rational geometry (toolchain notes).
 //
 // Conventions follow lib/core/complex.hpp: a 1-cochain is a value per edge along the edge's
 // orientation, sign(h) on half-edges; (δf)(e) = f(head e) - f(tail e).
@@ -25,10 +24,6 @@ namespace pm {
 /// "-2.5E+2" = -250, "7/3" = 7/3. |exponent| <= 100000. Throws Error(bad_token, ..., "\"text\"").
 Rational parse_exact_rational(const std::string& text);
 
-/// sqrt(x) when x >= 0 is the square of a rational (numerator and denominator of the reduced
-/// fraction both perfect squares), else nullopt.
-std::optional<Rational> exact_rational_sqrt(const Rational& x);
-
 /// Exact squared length of every edge [E]. Embedded: |p_head - p_tail|^2 from the double
 /// positions (exact binary rationals), or from Surface::position_text parsed exactly when
 /// `exact_input` is set and the text is present. Intrinsic: from Surface::edge_sq_length_text
@@ -36,18 +31,6 @@ std::optional<Rational> exact_rational_sqrt(const Rational& x);
 /// (or no texts) meaning the double edge_sq_lengths[e] is exact. Throws Error(bad_token) on bad
 /// text, Error(invalid_length, ..., "edge k") on a non-positive squared length.
 std::vector<Rational> exact_squared_lengths(const Surface& surface, bool exact_input);
-
-/// Exact cotangent weights [E]: w_e = ½ Σ over the faces at e of cot(angle opposite e), where in
-/// a face with squared side lengths a, b, c (a opposite the angle), cot = (b + c - a) / (4A) and
-/// 16A² = 2(ab + bc + ca) - (a² + b² + c²). Boundary edges get one term. Throws
-/// Error(degenerate_face, ..., "face k") when 16A² <= 0 and Error(not_rational, ..., "face k")
-/// naming the first face (in face order, complex numbering) whose 16A² is not a rational square.
-std::vector<Rational> exact_cotan_weights(const Complex& complex,
-                                          const std::vector<Rational>& sq_lengths);
-
-/// exact_cotan_weights of a Surface's complex from exact_squared_lengths(surface, exact_input);
-/// errors name the face in the input file's numbering (Surface::input_face) when it is present.
-std::vector<Rational> exact_cotan_weights(const Surface& surface, bool exact_input);
 
 /// Exact sparse LDL^T of the pinned Laplacian L = Σ_e w_e (δ_u - δ_v)(δ_u - δ_v)^T (loops
 /// skipped) without row/column `pinned`, in an AMD fill-reducing order (Eigen's AMDOrdering on the
@@ -94,28 +77,6 @@ Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> to_mpfr(const RationalMatrix
 
 /// A^{-1} B exactly by Gauss–Jordan. Throws Error(numerical_failure) when A is singular.
 RationalMatrix solve_exact(const RationalMatrix& A, const RationalMatrix& B);
-
-/// Exact period data of a closed (or open) surface for 2g integer closed cochains.
-struct ExactPeriodData {
-  std::vector<Rational> weights;                ///< [E] cotangent weights
-  std::vector<std::vector<Rational>> harmonic;  ///< [2g][E] h_k = ω_k + δf_k, harmonic
-  RationalMatrix H;  ///< [2g x 2g] H_kl = Σ_e w_e h_k(e) h_l(e)
-  RationalMatrix W;  ///< [2g x 2g] W_kl = Σ_f (h_k ∧ h_l)(f); = J for a dual symplectic basis
-  RationalMatrix S;  ///< [2g x 2g] W^{-1} H
-  long factor_nonzeros = 0, max_entry_bits = 0;
-};
-
-/// The wedge of two closed cochains on face f: ½(x0 y1 - x1 y0) with x_i = sign(3f+i) x(edge(3f+i))
-/// (seed eq. 16).
-Rational exact_wedge_on_face(const Complex& complex, int f, const std::vector<Rational>& x,
-                             const std::vector<Rational>& y);
-
-/// Harmonic representatives, H, W and S. f_k solves L_pinned f_k = -δ^T(w ω_k) (pinned vertex 0;
-/// proofs/precision.md §5). Throws Error(bad_cycles, ..., "face k") when a cochain is not closed
-/// (Σ_i sign(3f+i) ω(edge(3f+i)) != 0), Error(usage) on wrong sizes, and whatever
-/// exact_cotan_weights throws. The complex must be connected and orientable.
-ExactPeriodData exact_periods(const Complex& complex, const std::vector<Rational>& sq_lengths,
-                              const std::vector<std::vector<long long>>& cochains);
 
 /// Genus 1: τ = (-H_ab + i sqrt(det H)) / H_bb for the cochains (a*, b*) dual to a symplectic
 /// basis (a, b) (W = J), proofs/precision.md §5. Im τ = im_coefficient · sqrt(im_radicand) with

@@ -39,6 +39,23 @@ int mpfr_precision_bits() {
   return static_cast<int>(mpfr_get_prec(probe.backend().data()));
 }
 
+std::optional<Rational> exact_rational_sqrt(const Rational& x) {
+  if (x < 0) return std::nullopt;
+  mpq_srcptr q = x.backend().data();
+  if (!mpz_perfect_square_p(mpq_numref(q)) || !mpz_perfect_square_p(mpq_denref(q)))
+    return std::nullopt;
+  BigInt n, d;
+  mpz_sqrt(n.backend().data(), mpq_numref(q));
+  mpz_sqrt(d.backend().data(), mpq_denref(q));
+  return Rational(n, d);
+}
+
+Rational sqrt_s(const Rational& x, const char* what) {
+  std::optional<Rational> r = exact_rational_sqrt(x);
+  if (!r) throw Error(ErrorCode::not_rational, what, x.str());
+  return *r;
+}
+
 template <class F>
 static std::string format_with(F&& x, int digits, int default_digits) {
   std::ostringstream os;
@@ -54,6 +71,19 @@ std::string to_decimal(const Mpfr& x, int digits) {
   // round-trip digits for b bits: ceil(b*log10(2)) + 1
   int d = static_cast<int>(std::ceil(mpfr_get_prec(x.backend().data()) * 0.30102999566398120)) + 1;
   return format_with(x, digits, d);
+}
+
+std::string to_decimal(const Rational& x, int digits) {
+  if (digits <= 0) return x.str();
+  mpfr_t r;
+  mpfr_init2(r, static_cast<mpfr_prec_t>(digits * 3.3219280948873623) + 16);
+  mpfr_set_q(r, x.backend().data(), MPFR_RNDN);
+  char* buffer = nullptr;
+  mpfr_asprintf(&buffer, "%.*Re", digits - 1, r);
+  std::string out(buffer);
+  mpfr_free_str(buffer);
+  mpfr_clear(r);
+  return out;
 }
 
 template <class T>

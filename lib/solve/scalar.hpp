@@ -3,8 +3,9 @@
 // with PM_INSTANTIATE_FLOAT_SCALARS. The precision is chosen once, at the API or CLI boundary.
 //
 // Floating scalars: double, long double, Float128 (GCC __float128 via Boost), Mpfr (Boost MPFR,
-// variable precision, expression templates OFF). Exact rationals (Rational, GMP mpq) are served
-// by lib/solve/exact.hpp, not by the floating instantiations.
+// variable precision, expression templates OFF). Exact rationals (Rational, GMP mpq) share the
+// kernels that need no rounding (PM_INSTANTIATE_ALL_SCALARS: cotan weights, wedge); where those
+// need a square root, sqrt_s(Rational) returns it exactly or throws Error(not_rational).
 #pragma once
 #include <boost/multiprecision/eigen.hpp>
 #include <boost/multiprecision/float128.hpp>
@@ -22,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -111,6 +113,15 @@ struct ScalarTraits<Mpfr> {
   static int bits() { return mpfr_precision_bits(); }
 };
 
+template <>
+struct ScalarTraits<Rational> {
+  static const char* name() { return "exact"; }
+};
+
+/// True for the exact scalar (Rational): no rounding, and no square root unless it is rational.
+template <class T>
+inline constexpr bool is_exact_v = std::is_same_v<T, Rational>;
+
 /// Unit roundoff 2^-bits of the scalar (at the current MPFR precision for Mpfr).
 template <class T>
 T unit_roundoff() {
@@ -124,10 +135,18 @@ inline long double sqrt_s(long double x) { return std::sqrt(x); }
 inline Float128 sqrt_s(const Float128& x) { return boost::multiprecision::sqrt(x); }
 inline Mpfr sqrt_s(const Mpfr& x) { return boost::multiprecision::sqrt(x); }
 
+/// sqrt(x) when x >= 0 is the square of a rational (numerator and denominator of the reduced
+/// fraction both perfect squares), else nullopt.
+std::optional<Rational> exact_rational_sqrt(const Rational& x);
+/// The exact scalar's square-root hook of generic code: the rational square root of x, or
+/// Error(not_rational, what) where it would be irrational (tests/solve/test_scalar.cpp).
+Rational sqrt_s(const Rational& x, const char* what = "square root of a rational that is not a square");
+
 inline double abs_s(double x) { return std::fabs(x); }
 inline long double abs_s(long double x) { return std::fabs(x); }
 inline Float128 abs_s(const Float128& x) { return boost::multiprecision::abs(x); }
 inline Mpfr abs_s(const Mpfr& x) { return boost::multiprecision::abs(x); }
+inline Rational abs_s(const Rational& x) { return boost::multiprecision::abs(x); }
 
 inline double to_double(double x) { return x; }
 inline double to_double(long double x) { return static_cast<double>(x); }
@@ -140,6 +159,8 @@ std::string to_decimal(double x, int digits = 0);
 std::string to_decimal(long double x, int digits = 0);
 std::string to_decimal(const Float128& x, int digits = 0);
 std::string to_decimal(const Mpfr& x, int digits = 0);
+/// Exact rationals: "p/q" (or "p") when digits = 0, else `digits` significant decimal digits.
+std::string to_decimal(const Rational& x, int digits = 0);
 
 /// Converts decimal text ("1.5e-3", "-2", "3/7") to the nearest T. Throws Error(bad_token).
 template <class T>
@@ -217,3 +238,9 @@ std::int64_t nearest_integer(const T& x) {
   X(long double)                        \
   X(::pm::Float128)                     \
   X(::pm::Mpfr)
+
+/// The floating scalars and the exact one (Rational), for the kernels every scalar shares
+/// (cotan weights, wedge); a square root of a Rational goes through the sqrt_s hook.
+#define PM_INSTANTIATE_ALL_SCALARS(X) \
+  PM_INSTANTIATE_FLOAT_SCALARS(X)     \
+  X(::pm::Rational)

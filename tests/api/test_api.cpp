@@ -3,6 +3,7 @@
 // parsing, structured errors, and thread safety of analyze() under different MPFR precisions.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <thread>
@@ -243,6 +244,33 @@ TEST_CASE("api: an MPFR precision of b bits runs at exactly b bits") {
     Analysis a = analyze(flat_torus(0.25, 1.5, 4, 4), at(bits));
     CHECK(a.precision_name == std::string(bits) + "-bit MPFR");
   }
+}
+
+TEST_CASE("api: options.progress reports every stage once, in pipeline order, with growing times") {
+  std::vector<std::string> stages;
+  std::vector<double> times;
+  AnalysisOptions options = at("double");
+  options.progress = [&](std::string_view stage, double seconds) {
+    stages.emplace_back(stage);
+    times.push_back(seconds);
+  };
+  Analysis a = analyze(default_genus2_surface(), options);
+  CHECK(a.genus == 2);
+  auto position = [&](const char* name) {
+    auto it = std::find(stages.begin(), stages.end(), name);
+    CHECK_MESSAGE(it != stages.end(), "stage " << name << " not reported");
+    CHECK(std::count(stages.begin(), stages.end(), name) == 1);
+    return it - stages.begin();
+  };
+  const auto topo = position("topology"), basis = position("basis"), factor = position("factor"),
+             solves = position("solves"), periods = position("periods");
+  CHECK(topo < basis);
+  CHECK(basis < factor);
+  CHECK(factor < solves);
+  CHECK(solves < periods);
+  for (std::size_t i = 1; i < times.size(); ++i) CHECK(times[i] >= times[i - 1]);
+  // No callback: silent, same result.
+  CHECK(analyze(default_genus2_surface(), at("double")).omega_decimal().re == a.omega_decimal().re);
 }
 
 TEST_CASE("api: to_json is the CLI's component object; the document wraps it") {

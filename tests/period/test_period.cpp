@@ -228,8 +228,11 @@ TEST_CASE("torus of revolution: convergence of order 2 to i r/sqrt(R²−r²), b
   double e1 = std::abs(fl.method("energy").omega.im(0, 0) - exact);
   MESSAGE("jittered torus: plain cotan error " << e0 << ", intrinsic Delaunay error " << e1);
   CHECK(base.method("energy").omega.im(0, 0) != fl.method("energy").omega.im(0, 0));
-  CHECK(e0 < 0.05);
-  CHECK(e1 < 0.05);
+  // Both are discretisation errors of a coarse (24×12) mesh whose vertices moved by up to 30% of an
+  // edge: measured 0.0128 (plain) and 0.0135 (flipped); the bound allows half as much again, so a
+  // change of either method at the percent level fails here.
+  CHECK(e0 < 0.02);
+  CHECK(e1 < 0.02);
 }
 
 TEST_CASE("genus 0 gives empty results; wrong cochains are rejected") {

@@ -12,6 +12,7 @@
 #include "period/error_estimate.hpp"
 #include "pipeline/precision_analysis.hpp"
 #include "solve/certify.hpp"
+#include "period/exact_periods.hpp"
 #include "solve/exact.hpp"
 #include "topology/symplectic.hpp"
 

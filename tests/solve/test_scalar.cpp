@@ -102,3 +102,19 @@ TEST_CASE("MpfrPrecisionScope: parallel_for's workers compute at the caller's pr
   parallel_for(8, 4, [&](int i) { seen[i] = prec(Mpfr(i + 1) / 3); });
   for (int bits : seen) CHECK(bits == 173);
 }
+
+TEST_CASE("sqrt_s(Rational): the exact square root, or not_rational where it is irrational") {
+  CHECK(sqrt_s(Rational(9, 4)) == Rational(3, 2));
+  CHECK(sqrt_s(Rational(0)) == 0);
+  CHECK(abs_s(Rational(-2, 7)) == Rational(2, 7));
+  CHECK(to_decimal(Rational(1, 3)) == "1/3");
+  CHECK(to_decimal(Rational(1, 3), 5) == "3.3333e-01");
+  for (const Rational& x : {Rational(2), Rational(3, 4), Rational(-1)}) {
+    try {
+      (void)sqrt_s(x, "test root");
+      FAIL("expected not_rational");
+    } catch (const Error& e) {
+      CHECK(e.code() == ErrorCode::not_rational);
+    }
+  }
+}

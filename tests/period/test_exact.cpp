@@ -5,6 +5,9 @@
 
 #include "core/complex.hpp"
 #include "core/error.hpp"
+#include "forms/geometry.hpp"
+#include "forms/wedge.hpp"
+#include "period/exact_periods.hpp"
 #include "solve/exact.hpp"
 #include "solve/refine_solver.hpp"
 
@@ -350,4 +353,34 @@ TEST_CASE("exact: an irregular flat torus; cochains changed by coboundaries give
   CHECK(tau.re == tx);
   CHECK(tau.im_squared == ty * ty);
   MESSAGE("irregular 5x4 torus: " << tau.text() << ", max factor entry " << p.max_entry_bits << " bits");
+}
+
+TEST_CASE("exact: the Rational cotan weights and wedge are the generic kernels, and agree with 256-bit MPFR") {
+  // An irregular rational flat torus (rational 4A on every face): the exact weights from
+  // compute_geometry<Rational> rounded to 256 bits equal compute_geometry<Mpfr> on the same
+  // squared lengths to rounding, and the exact wedge matrix of the harmonic forms is J.
+  FlatTorusGeneral t = flat_torus_on({q(0), q(1, 3), q(1, 2), q(4, 5)}, {q(0), q(1, 4), q(2, 3)}, q(1, 3), q(5, 4));
+  const std::vector<Rational> exact = exact_cotan_weights(t.complex, t.sq_lengths);
+  CHECK(exact == compute_geometry<Rational>(t.complex, t.sq_lengths).weight);
+  MpfrPrecisionScope scope(256);
+  std::vector<Mpfr> sq(t.sq_lengths.size());
+  for (std::size_t e = 0; e < sq.size(); ++e) sq[e] = Mpfr(t.sq_lengths[e]);
+  const Geometry<Mpfr> g = compute_geometry<Mpfr>(t.complex, sq);
+  for (std::size_t e = 0; e < exact.size(); ++e) {
+    CAPTURE(e);
+    CHECK(abs_s(Mpfr(g.weight[e] - Mpfr(exact[e]))) < Mpfr("1e-70") * (1 + abs_s(g.weight[e])));
+  }
+  ExactPeriodData p = exact_periods(t.complex, t.sq_lengths, t.cochains);
+  Eigen::Matrix<Rational, Eigen::Dynamic, Eigen::Dynamic> forms(t.complex.num_edges(), 2);
+  for (int k = 0; k < 2; ++k)
+    for (int e = 0; e < t.complex.num_edges(); ++e) forms(e, k) = p.harmonic[k][e];
+  const auto W = wedge_matrix<Rational>(t.complex, forms);
+  CHECK(W(0, 1) == 1);
+  CHECK(W(1, 0) == -1);
+  CHECK(W(0, 0) == 0);
+  CHECK(W(1, 1) == 0);
+  // The area kernel at T = Rational: the 3-4-5 triangle has A = 6 exactly; the equilateral one
+  // has A = sqrt(3)/4, irrational, so the hook throws not_rational.
+  CHECK(triangle_area<Rational>(Rational(9), Rational(16), Rational(25)) == 6);
+  CHECK_THROWS_AS(triangle_area<Rational>(Rational(1), Rational(1), Rational(1)), Error);
 }
