@@ -200,14 +200,6 @@ std::vector<Walk> walks_from_vertex_lists(const Surface& s, const std::vector<st
   return walks;
 }
 
-Eigen::Matrix<std::int64_t, Eigen::Dynamic, Eigen::Dynamic> to_eigen(const IntRowMatrix& m) {
-  const Eigen::Index n = static_cast<Eigen::Index>(m.size()), k = n ? static_cast<Eigen::Index>(m[0].size()) : 0;
-  Eigen::Matrix<std::int64_t, Eigen::Dynamic, Eigen::Dynamic> out(n, k);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < k; ++j) out(i, j) = m[i][j];
-  return out;
-}
-
 // ---- stage: topology ------------------------------------------------------------------------
 
 /// Counts, orientability, boundary loops and homology (no basis).
@@ -261,31 +253,32 @@ void put_cycles(Topology& t, const Surface& s, const SymplecticBasis& basis, con
       t.cycle_sheets.push_back(std::move(sheets));
     }
   }
-  t.intersection_matrix = to_eigen(basis.intersection);
+  t.intersection_matrix = basis.intersection;
 }
 
 // ---- stage: basis of the surface whose periods are computed ---------------------------------
 
 struct BasisStage {
   SymplecticBasis basis;
-  IntRowMatrix real_structure;  ///< K of a double (zero for the genus-0 adapted basis)
+  IntMatrix real_structure;  ///< K of a double (zero for the genus-0 adapted basis)
 };
 
 BasisStage period_basis(const Surface& s, const DoubledSurface* d, const AnalysisOptions& options,
                         std::vector<std::string>& notes) {
   BasisStage out;
   const Surface& work = d ? d->surface : s;
-  if (d) out.real_structure.assign(d->double_genus, std::vector<std::int64_t>(d->double_genus, 0));
+  if (d) out.real_structure = IntMatrix::Zero(d->double_genus, d->double_genus);
   if (!options.cycles.empty()) {
     if (d) throw Error(ErrorCode::usage, "--cycles is supported on closed surfaces only", ErrorElement::component(s.component));
     out.basis = symplectic_basis_from_walks(s.complex, walks_from_vertex_lists(s, options.cycles));
     if (!out.basis.canonical) {
       // Ω is defined for a canonical basis only; say what the given basis is instead.
       std::string c;
-      for (const auto& row : out.basis.intersection) {
+      const IntMatrix& m = out.basis.intersection;
+      for (Eigen::Index i = 0; i < m.rows(); ++i) {
         c += c.empty() ? "[" : ", ";
         c += "[";
-        for (size_t k = 0; k < row.size(); ++k) c += (k ? " " : "") + std::to_string(row[k]);
+        for (Eigen::Index k = 0; k < m.cols(); ++k) c += (k ? " " : "") + std::to_string(m(i, k));
         c += "]";
       }
       throw Error(ErrorCode::bad_cycles,
@@ -312,11 +305,11 @@ BasisStage period_basis(const Surface& s, const DoubledSurface* d, const Analysi
   return out;
 }
 
-std::vector<std::vector<std::string>> int_table(const std::vector<std::vector<std::int64_t>>& m) {
+std::vector<std::vector<std::string>> int_table(const IntMatrix& m) {
   std::vector<std::vector<std::string>> t;
-  for (const auto& row : m) {
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
     t.emplace_back();
-    for (auto x : row) t.back().push_back(std::to_string(x));
+    for (Eigen::Index k = 0; k < m.cols(); ++k) t.back().push_back(std::to_string(m(i, k)));
   }
   return t;
 }
@@ -596,7 +589,7 @@ Analysis analyze(const Surface& s, const AnalysisOptions& options) {
   BasisStage b = period_basis(s, d, options, notes);
   a.timings.topology_s = seconds_since(t0);
   if (d) {
-    a.real_structure_K = to_eigen(b.real_structure);
+    a.real_structure_K = b.real_structure;
     a.real_structure_K_rank_mod2 = rank_mod2(b.real_structure);
   }
   put_cycles(a, work, b.basis, d);

@@ -13,10 +13,10 @@
 namespace pm {
 
 /// The matrix of ι_* on H_1(double; Z) in a basis with Kronecker-dual cochains: column j holds
-/// the coordinates of ι_*(cycles[j]), N[k][j] = <dual_cochains[k], mirror_chain(cycles[j])>
+/// the coordinates of ι_*(cycles[j]), N(k, j) = <dual_cochains[k], mirror_chain(cycles[j])>
 /// ([n×n], n = basis.cycles.size()). For a canonical basis N² = I and Nᵀ J N = −J
 /// (ι reverses the orientation). Exact.
-IntRowMatrix involution_matrix(const DoubledSurface& doubled, const SymplecticBasis& basis);
+IntMatrix involution_matrix(const DoubledSurface& doubled, const SymplecticBasis& basis);
 
 /// The result of involution_adapted_basis.
 struct RealSymplecticBasis {
@@ -24,9 +24,9 @@ struct RealSymplecticBasis {
   /// Kronecker-dual cochains; G = doubled.double_genus.
   SymplecticBasis basis;
   /// [2G×2G] involution_matrix of `basis`: [[I, Kᵀ], [0, −I]] in the column convention above.
-  IntRowMatrix involution;
-  /// [G×G] symmetric integer matrix with ι_* b_i = −b_i + Σ_l K[i][l] a_l.
-  IntRowMatrix K;
+  IntMatrix involution;
+  /// [G×G] symmetric integer matrix with ι_* b_i = −b_i + Σ_l K(i, l) a_l.
+  IntMatrix K;
 };
 
 /// Builds the involution-adapted basis (proofs/real-curves.md, "Construction"):
@@ -48,6 +48,6 @@ RealSymplecticBasis involution_adapted_basis(const DoubledSurface& doubled,
 /// Rank over F_2 of an integer matrix (K mod 2: the basis-independent invariant; it equals
 /// 2g = G + 1 − k for the double of a genus-g surface with k boundary loops,
 /// proofs/real-curves.md, Theorem 3).
-int rank_mod2(const IntRowMatrix& m);
+int rank_mod2(const IntMatrix& m);
 
 }  // namespace pm

@@ -160,6 +160,13 @@ DenseIntMatrix DenseIntMatrix::from_rows(const std::vector<std::vector<std::int6
   return m;
 }
 
+DenseIntMatrix DenseIntMatrix::from_int_matrix(const IntMatrix& m) {
+  DenseIntMatrix d(static_cast<int>(m.rows()), static_cast<int>(m.cols()));
+  for (int i = 0; i < d.rows(); ++i)
+    for (int j = 0; j < d.cols(); ++j) d(i, j) = static_cast<long long>(m(i, j));
+  return d;
+}
+
 std::vector<ExactInteger> DenseIntMatrix::column(int c) const {
   std::vector<ExactInteger> v(rows_);
   for (int r = 0; r < rows_; ++r) v[r] = (*this)(r, c);
@@ -218,5 +225,7 @@ ExactInteger determinant(const DenseIntMatrix& a) {
 }
 
 int rank_over_rationals(const DenseIntMatrix& a) { return bareiss(a).first; }
+
+ExactInteger exact_determinant(const IntMatrix& m) { return determinant(DenseIntMatrix::from_int_matrix(m)); }
 
 }  // namespace pm

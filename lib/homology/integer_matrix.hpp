@@ -1,10 +1,13 @@
-// periodmatrix: exact integer matrices for homology. A compact sparse CSC type with int64
-// entries (chains, boundary operators) and a small dense type with GMP entries (Smith normal
-// form of what is left after sparse elimination, tests, materialized transforms).
+// periodmatrix: exact integer matrices. IntMatrix is the one fixed-width (int64) dense integer
+// matrix of the library (intersection matrices, changes of basis, Sp(2g, Z)); SparseIntMatrix is
+// a compact CSC type with int64 entries (chains, boundary operators); DenseIntMatrix has GMP
+// entries (the big-integer matrix of the Smith stage: what is left after sparse elimination,
+// materialized transforms, exact determinants).
 //
 // pm_homology does not link pm_solve, so it names its own GMP integer (the same Boost type as
 // solve/scalar.hpp's BigInt, expression templates OFF).
 #pragma once
+#include <Eigen/Core>
 #include <boost/multiprecision/gmp.hpp>
 #include <cstdint>
 #include <utility>
@@ -15,6 +18,17 @@ namespace pm {
 /// Arbitrary-precision integer (GMP mpz through Boost.Multiprecision, et_off).
 using ExactInteger =
     boost::multiprecision::number<boost::multiprecision::gmp_int, boost::multiprecision::et_off>;
+
+/// The one fixed-width dense integer matrix (int64 entries; Eigen, column-major). Products that
+/// can overflow go through overflow-checked kernels (multiply_exact, topology's congruence), never
+/// Eigen's unchecked operator*.
+using IntMatrix = Eigen::Matrix<std::int64_t, Eigen::Dynamic, Eigen::Dynamic>;
+using IntVector = Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1>;
+
+/// a == b, false (not Eigen's assertion) when the shapes differ.
+inline bool same_matrix(const IntMatrix& a, const IntMatrix& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
+}
 
 /// Overflow-checked int64 arithmetic: false (and *out untouched) when the exact result does not
 /// fit in int64.
@@ -81,7 +95,8 @@ class SparseIntMatrix {
   std::vector<std::int64_t> value_;
 };
 
-/// Dense rows x cols matrix of ExactInteger, row-major.
+/// Dense rows x cols matrix of ExactInteger, row-major: the big-integer matrix of the Smith stage
+/// (entries may outgrow int64 there; IntMatrix is the fixed-width one).
 class DenseIntMatrix {
  public:
   DenseIntMatrix() = default;
@@ -89,6 +104,8 @@ class DenseIntMatrix {
   static DenseIntMatrix identity(int n);
   /// From a row-major list of int64 rows (all of equal length).
   static DenseIntMatrix from_rows(const std::vector<std::vector<std::int64_t>>& rows);
+  /// The same entries as m, exactly.
+  static DenseIntMatrix from_int_matrix(const IntMatrix& m);
 
   int rows() const { return rows_; }
   int cols() const { return cols_; }
@@ -113,5 +130,7 @@ DenseIntMatrix multiply(const DenseIntMatrix& a, const DenseIntMatrix& b);
 ExactInteger determinant(const DenseIntMatrix& a);
 /// Rank over Q (fraction-free elimination on a copy).
 int rank_over_rationals(const DenseIntMatrix& a);
+/// Exact determinant of a square IntMatrix (the Bareiss kernel above); Error(usage) if not square.
+ExactInteger exact_determinant(const IntMatrix& m);
 
 }  // namespace pm

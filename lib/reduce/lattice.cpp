@@ -10,15 +10,6 @@
 
 namespace pm {
 
-BigInt exact_determinant(const IntMatrix& M) {
-  const int n = static_cast<int>(M.rows());
-  if (M.cols() != n) throw Error(ErrorCode::internal, "exact_determinant: not square");
-  DenseIntMatrix d(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) d(i, j) = static_cast<long long>(M(i, j));
-  return determinant(d);
-}
-
 bool is_primitive_system(const IntMatrix& columns) {
   const int n = static_cast<int>(columns.rows()), k = static_cast<int>(columns.cols());
   if (k > n || k == 0) return k == 0;

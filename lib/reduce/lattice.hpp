@@ -37,7 +37,4 @@ IntMatrix minkowski_reduce(const RealMatrix<T>& G, int max_exact_dimension = 4);
 /// is 1). Exact.
 bool is_primitive_system(const IntMatrix& columns);
 
-/// Exact determinant of a square integer matrix (the one Bareiss kernel, homology determinant).
-BigInt exact_determinant(const IntMatrix& M);
-
 }  // namespace pm

@@ -14,12 +14,11 @@
 #include <Eigen/Dense>
 #include <cstdint>
 
+#include "homology/integer_matrix.hpp"  // IntMatrix, IntVector, exact_determinant
 #include "solve/scalar.hpp"
 
 namespace pm {
 
-using IntMatrix = Eigen::Matrix<std::int64_t, Eigen::Dynamic, Eigen::Dynamic>;
-using IntVector = Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1>;
 template <class T>
 using RealMatrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
 

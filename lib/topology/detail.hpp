@@ -26,7 +26,6 @@ inline std::int64_t mul_or_throw(std::int64_t a, std::int64_t b, const char* wha
 
 /// intersection_matrix without the O(F) surface checks; the caller guarantees a closed,
 /// connected, orientable complex and closed walks.
-std::vector<std::vector<std::int64_t>> intersection_matrix_unchecked(const Complex& complex,
-                                                                     const std::vector<Walk>& walks);
+IntMatrix intersection_matrix_unchecked(const Complex& complex, const std::vector<Walk>& walks);
 
 }  // namespace pm::detail

@@ -17,45 +17,43 @@ std::int64_t add_checked(std::int64_t a, std::int64_t b) { return detail::add_or
 std::int64_t mul_checked(std::int64_t a, std::int64_t b) { return detail::mul_or_throw(a, b, "symplectic reduction"); }
 
 /// Product Aᵀ B C with overflow checks (square matrices of one size).
-IntRowMatrix congruence(const IntRowMatrix& P, const IntRowMatrix& C) {
-  const size_t n = C.size();
-  IntRowMatrix CP(n, std::vector<std::int64_t>(n, 0)), R(n, std::vector<std::int64_t>(n, 0));
-  for (size_t i = 0; i < n; ++i)
-    for (size_t k = 0; k < n; ++k)
-      if (C[i][k] != 0)
-        for (size_t j = 0; j < n; ++j) CP[i][j] = add_checked(CP[i][j], mul_checked(C[i][k], P[k][j]));
-  for (size_t k = 0; k < n; ++k)
-    for (size_t i = 0; i < n; ++i)
-      if (P[k][i] != 0)
-        for (size_t j = 0; j < n; ++j) R[i][j] = add_checked(R[i][j], mul_checked(P[k][i], CP[k][j]));
+IntMatrix congruence(const IntMatrix& P, const IntMatrix& C) {
+  const Eigen::Index n = C.rows();
+  IntMatrix CP = IntMatrix::Zero(n, n), R = IntMatrix::Zero(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index k = 0; k < n; ++k)
+      if (C(i, k) != 0)
+        for (Eigen::Index j = 0; j < n; ++j) CP(i, j) = add_checked(CP(i, j), mul_checked(C(i, k), P(k, j)));
+  for (Eigen::Index k = 0; k < n; ++k)
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (P(k, i) != 0)
+        for (Eigen::Index j = 0; j < n; ++j) R(i, j) = add_checked(R(i, j), mul_checked(P(k, i), CP(k, j)));
   return R;
 }
 
 /// Current basis (columns of P) and its Gram matrix G = Pᵀ C P, updated together.
 struct Reduction {
-  IntRowMatrix P, G;
+  IntMatrix P, G;
   size_t n;
-  explicit Reduction(const IntRowMatrix& C) : G(C), n(C.size()) {
-    P.assign(n, std::vector<std::int64_t>(n, 0));
-    for (size_t i = 0; i < n; ++i) P[i][i] = 1;
-  }
+  explicit Reduction(const IntMatrix& C)
+      : P(IntMatrix::Identity(C.rows(), C.rows())), G(C), n(static_cast<size_t>(C.rows())) {}
   /// w_a <- w_a + q w_b (a != b).
   void add_multiple(size_t a, size_t b, std::int64_t q) {
     if (q == 0) return;
-    for (size_t k = 0; k < n; ++k) P[k][a] = add_checked(P[k][a], mul_checked(q, P[k][b]));
-    for (size_t k = 0; k < n; ++k) G[a][k] = add_checked(G[a][k], mul_checked(q, G[b][k]));
-    for (size_t k = 0; k < n; ++k) G[k][a] = add_checked(G[k][a], mul_checked(q, G[k][b]));
+    for (size_t k = 0; k < n; ++k) P(k, a) = add_checked(P(k, a), mul_checked(q, P(k, b)));
+    for (size_t k = 0; k < n; ++k) G(a, k) = add_checked(G(a, k), mul_checked(q, G(b, k)));
+    for (size_t k = 0; k < n; ++k) G(k, a) = add_checked(G(k, a), mul_checked(q, G(k, b)));
   }
   void negate(size_t b) {
-    for (size_t k = 0; k < n; ++k) P[k][b] = -P[k][b];
-    for (size_t k = 0; k < n; ++k) G[b][k] = -G[b][k];
-    for (size_t k = 0; k < n; ++k) G[k][b] = -G[k][b];
+    for (size_t k = 0; k < n; ++k) P(k, b) = -P(k, b);
+    for (size_t k = 0; k < n; ++k) G(b, k) = -G(b, k);
+    for (size_t k = 0; k < n; ++k) G(k, b) = -G(k, b);
   }
 };
 
 /// Kronecker-dual cochains h_k = Σ_j Cinv[k][j] η_j of `cycles` and the verification
 /// <h_k, cycles[j]> = δ_jk. Also returns the intersection matrix of `cycles`.
-void dual_cochains_of(const Complex& c, const std::vector<Walk>& cycles, const IntRowMatrix& Cinv,
+void dual_cochains_of(const Complex& c, const std::vector<Walk>& cycles, const IntMatrix& Cinv,
                       SymplecticBasis& out) {
   const size_t n = cycles.size();
   const int E = c.num_edges();
@@ -65,7 +63,7 @@ void dual_cochains_of(const Complex& c, const std::vector<Walk>& cycles, const I
   for (size_t k = 0; k < n; ++k) {
     auto& h = out.dual_cochains[k];
     for (size_t j = 0; j < n; ++j) {
-      std::int64_t q = Cinv[k][j];
+      std::int64_t q = Cinv(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j));
       if (q == 0) continue;
       for (auto [e, s] : crossings[j]) h[e] = add_checked(h[e], q * s);
     }
@@ -79,27 +77,21 @@ void dual_cochains_of(const Complex& c, const std::vector<Walk>& cycles, const I
 
 }  // namespace
 
-IntRowMatrix symplectic_j(int g) {
-  IntRowMatrix J(2 * g, std::vector<std::int64_t>(2 * g, 0));
+IntMatrix symplectic_j(int g) {
+  IntMatrix J = IntMatrix::Zero(2 * g, 2 * g);
   for (int i = 0; i < g; ++i) {
-    J[i][g + i] = 1;
-    J[g + i][i] = -1;
+    J(i, g + i) = 1;
+    J(g + i, i) = -1;
   }
   return J;
 }
 
-BigInt exact_determinant(const IntRowMatrix& m) {
-  for (const auto& row : m)
-    if (row.size() != m.size()) throw Error(ErrorCode::usage, "exact_determinant: matrix not square");
-  return determinant(DenseIntMatrix::from_rows(m));
-}
-
-IntRowMatrix symplectic_change_of_basis(const IntRowMatrix& C) {
-  const size_t n = C.size();
+IntMatrix symplectic_change_of_basis(const IntMatrix& C) {
+  const size_t n = static_cast<size_t>(C.rows());
+  if (C.cols() != C.rows()) throw Error(ErrorCode::usage, "intersection matrix not square");
   for (size_t i = 0; i < n; ++i) {
-    if (C[i].size() != n) throw Error(ErrorCode::usage, "intersection matrix not square");
     for (size_t j = 0; j < n; ++j)
-      if (C[i][j] != -C[j][i] || (i == j && C[i][i] != 0))
+      if (C(i, j) != -C(j, i) || (i == j && C(i, i) != 0))
         throw Error(ErrorCode::usage, "intersection matrix not alternating",
                     "entry (" + std::to_string(i) + ", " + std::to_string(j) + ")");
   }
@@ -113,7 +105,7 @@ IntRowMatrix symplectic_change_of_basis(const IntRowMatrix& C) {
     // so the orthogonalisation below touches few vectors and the combined loops stay short.
     auto nonzeros = [&](size_t u) {
       int k = 0;
-      for (size_t w : remaining) k += r.G[u][w] != 0;
+      for (size_t w : remaining) k += r.G(u, w) != 0;
       return k;
     };
     size_t x = remaining.front();
@@ -132,7 +124,7 @@ IntRowMatrix symplectic_change_of_basis(const IntRowMatrix& C) {
     long partner = -1;
     int partner_nonzeros = 0;
     for (size_t w : others)
-      if (std::llabs(r.G[x][w]) == 1) {
+      if (std::llabs(r.G(x, w)) == 1) {
         int k = nonzeros(w);
         if (partner < 0 || k < partner_nonzeros) {
           partner = static_cast<long>(w);
@@ -142,27 +134,27 @@ IntRowMatrix symplectic_change_of_basis(const IntRowMatrix& C) {
     while (partner < 0) {
       long best = -1;
       for (size_t w : others)
-        if (r.G[x][w] != 0 && (best < 0 || std::llabs(r.G[x][w]) < std::llabs(r.G[x][best]))) best = static_cast<long>(w);
+        if (r.G(x, w) != 0 && (best < 0 || std::llabs(r.G(x, w)) < std::llabs(r.G(x, best)))) best = static_cast<long>(w);
       if (best < 0) throw Error(ErrorCode::usage, "intersection matrix is singular (not a basis of H1)");
       bool single = true;
       for (size_t w : others) {
-        if (static_cast<long>(w) == best || r.G[x][w] == 0) continue;
+        if (static_cast<long>(w) == best || r.G(x, w) == 0) continue;
         single = false;
-        r.add_multiple(w, best, -(r.G[x][w] / r.G[x][best]));
+        r.add_multiple(w, best, -(r.G(x, w) / r.G(x, best)));
       }
       if (single) {
-        if (std::llabs(r.G[x][best]) != 1)
+        if (std::llabs(r.G(x, best)) != 1)
           throw Error(ErrorCode::usage, "intersection matrix is not unimodular (not a basis of H1(M; Z))");
         partner = best;
       }
     }
     size_t y = static_cast<size_t>(partner);
-    if (r.G[x][y] == -1) r.negate(y);
+    if (r.G(x, y) == -1) r.negate(y);
     std::vector<size_t> rest;
     for (size_t w : others)
       if (w != y) rest.push_back(w);
     for (size_t w : rest) {
-      std::int64_t wy = r.G[w][y], wx = r.G[w][x];
+      std::int64_t wy = r.G(w, y), wx = r.G(w, x);
       r.add_multiple(w, x, -wy);  // now <w, y> = 0, <w, x> unchanged
       r.add_multiple(w, y, wx);   // now <w, x> = 0
     }
@@ -171,11 +163,11 @@ IntRowMatrix symplectic_change_of_basis(const IntRowMatrix& C) {
     remaining = rest;
   }
   const size_t g = n / 2;
-  IntRowMatrix P(n, std::vector<std::int64_t>(n, 0));
+  IntMatrix P = IntMatrix::Zero(n, n);
   for (size_t i = 0; i < g; ++i)
     for (size_t k = 0; k < n; ++k) {
-      P[k][i] = r.P[k][as[i]];
-      P[k][g + i] = r.P[k][bs[i]];
+      P(k, i) = r.P(k, as[i]);
+      P(k, g + i) = r.P(k, bs[i]);
     }
   if (congruence(P, C) != symplectic_j(static_cast<int>(g)))
     throw Error(ErrorCode::internal, "symplectic reduction: Pᵀ C P != J");
@@ -202,8 +194,8 @@ SymplecticBasis compute_symplectic_basis(const Complex& c, const std::vector<dou
   const int n = 2 * sys.genus;
   out.canonical = true;
   if (n == 0) return out;
-  IntRowMatrix C = detail::intersection_matrix_unchecked(c, sys.loops);
-  IntRowMatrix P;
+  IntMatrix C = detail::intersection_matrix_unchecked(c, sys.loops);
+  IntMatrix P;
   try {
     P = symplectic_change_of_basis(C);
   } catch (const Error& e) {
@@ -211,18 +203,16 @@ SymplecticBasis compute_symplectic_basis(const Complex& c, const std::vector<dou
   }
   for (int k = 0; k < n; ++k) {
     std::vector<std::int64_t> column(n);
-    for (int j = 0; j < n; ++j) column[j] = P[j][k];
+    for (int j = 0; j < n; ++j) column[j] = P(j, k);
     Walk w = combine_loops(sys.loops, column);
     if (!is_closed_walk(c, w)) throw Error(ErrorCode::internal, "combined cycle is not a closed walk", "cycle " + std::to_string(k));
     out.cycles.push_back(std::move(w));
   }
   out.intersection = detail::intersection_matrix_unchecked(c, out.cycles);
-  IntRowMatrix J = symplectic_j(sys.genus);
+  IntMatrix J = symplectic_j(sys.genus);
   if (out.intersection != J) throw Error(ErrorCode::internal, "output cycles: intersection matrix != J");
   if (!options.dual_cochains) return out;
-  IntRowMatrix Jinv(n, std::vector<std::int64_t>(n, 0));  // J⁻¹ = -J
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) Jinv[i][j] = -J[i][j];
+  const IntMatrix Jinv = -J;  // J⁻¹ = -J
   dual_cochains_of(c, out.cycles, Jinv, out);
   return out;
 }
@@ -242,9 +232,9 @@ SymplecticBasis symplectic_basis_from_walks(const Complex& c, const std::vector<
   out.root_vertex = -1;
   out.cycles = user_cycles;
   out.intersection = detail::intersection_matrix_unchecked(c, user_cycles);
-  out.canonical = out.intersection == symplectic_j(g);
+  out.canonical = same_matrix(out.intersection, symplectic_j(g));
   if (g == 0) return out;
-  IntRowMatrix P;
+  IntMatrix P;
   try {
     P = symplectic_change_of_basis(out.intersection);
   } catch (const Error& e) {
@@ -253,15 +243,16 @@ SymplecticBasis symplectic_basis_from_walks(const Complex& c, const std::vector<
   }
   // Pᵀ C P = J  =>  C⁻¹ = P J⁻¹ Pᵀ = -P J Pᵀ (integer).
   const int n = 2 * g;
-  IntRowMatrix Jm = symplectic_j(g), PJ(n, std::vector<std::int64_t>(n, 0)), Cinv(n, std::vector<std::int64_t>(n, 0));
+  const IntMatrix Jm = symplectic_j(g);
+  IntMatrix PJ = IntMatrix::Zero(n, n), Cinv = IntMatrix::Zero(n, n);
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < n; ++k)
-      if (P[i][k] != 0)
-        for (int j = 0; j < n; ++j) PJ[i][j] = add_checked(PJ[i][j], mul_checked(P[i][k], Jm[k][j]));
+      if (P(i, k) != 0)
+        for (int j = 0; j < n; ++j) PJ(i, j) = add_checked(PJ(i, j), mul_checked(P(i, k), Jm(k, j)));
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < n; ++k)
-      if (PJ[i][k] != 0)
-        for (int j = 0; j < n; ++j) Cinv[i][j] = add_checked(Cinv[i][j], -mul_checked(PJ[i][k], P[j][k]));
+      if (PJ(i, k) != 0)
+        for (int j = 0; j < n; ++j) Cinv(i, j) = add_checked(Cinv(i, j), -mul_checked(PJ(i, k), P(j, k)));
   dual_cochains_of(c, out.cycles, Cinv, out);
   return out;
 }

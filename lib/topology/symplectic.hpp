@@ -2,7 +2,7 @@
 // orientable surface, exact in integers, with its Kronecker-dual integer closed cochains.
 //
 // Conventions (proofs/intersection.md, proofs/symplectic.md):
-//  * intersection[i][j] = cycles[i]·cycles[j], +1 when (tangent i, tangent j) is positively
+//  * intersection(i, j) = cycles[i]·cycles[j], +1 when (tangent i, tangent j) is positively
 //    oriented; for the canonical basis it equals J = [[0, I], [-I, 0]] (a_i·b_i = +1).
 //  * dual_cochains[k] is an integer closed 1-cochain per edge with <h_k, cycles[j]> = δ_jk.
 #pragma once
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/complex.hpp"
+#include "homology/integer_matrix.hpp"  // IntMatrix, exact_determinant
 #include "topology/walk.hpp"
 
 namespace pm {
@@ -24,25 +25,19 @@ struct SymplecticBasis {
   int root_vertex = 0;                              ///< root of the greedy loops (-1 for user walks)
   std::vector<Walk> cycles;                         ///< [2g] a_1..a_g, b_1..b_g (closed walks)
   std::vector<std::vector<std::int64_t>> dual_cochains;  ///< [2g][E] closed, <h_k, cycles[j]> = δ_jk
-  std::vector<std::vector<std::int64_t>> intersection;   ///< [2g][2g] cycles[i]·cycles[j]
+  IntMatrix intersection;                           ///< [2g×2g] cycles[i]·cycles[j]
   bool canonical = false;                           ///< intersection == J
 };
 
-/// An integer [2g×2g] matrix as a vector of rows (exact topology; not the Eigen IntMatrix of period/).
-using IntRowMatrix = std::vector<std::vector<std::int64_t>>;
-
 /// The standard symplectic matrix J = [[0, I_g], [-I_g, 0]] ([2g×2g]).
-IntRowMatrix symplectic_j(int genus);
-
-/// Exact determinant of an integer square matrix (the one Bareiss kernel, homology determinant).
-BigInt exact_determinant(const IntRowMatrix& m);
+IntMatrix symplectic_j(int genus);
 
 /// For an alternating unimodular integer matrix C ([2g×2g]), an integer P with Pᵀ C P = J, by
 /// symplectic Gram-Schmidt over Z (proofs/symplectic.md, Theorem 2). Columns of P: the new
 /// basis a_1..a_g, b_1..b_g in terms of the old one. Pivot: the vector with the fewest nonzero
 /// pairings (ties: lowest index), partner an existing one with pairing ±1 when there is one. Throws Error(usage) when C is not alternating or not
 /// unimodular, Error(internal) on int64 overflow of an entry of P.
-IntRowMatrix symplectic_change_of_basis(const IntRowMatrix& C);
+IntMatrix symplectic_change_of_basis(const IntMatrix& C);
 
 /// Canonical basis from the greedy system of loops (generators.hpp): C = intersection matrix of
 /// the loops, P from symplectic_change_of_basis, a_i/b_i = loops concatenated at the root with

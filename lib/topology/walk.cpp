@@ -111,28 +111,27 @@ std::vector<std::int64_t> poincare_dual_cochain(const Complex& c, const Walk& w)
   return eta;
 }
 
-std::vector<std::vector<std::int64_t>> intersection_matrix(const Complex& c, const std::vector<Walk>& walks) {
+IntMatrix intersection_matrix(const Complex& c, const std::vector<Walk>& walks) {
   require_closed_orientable_connected(c, "intersection_matrix");
   for (const Walk& w : walks) require_closed_walk(c, w, "intersection_matrix");
   return detail::intersection_matrix_unchecked(c, walks);
 }
 
-std::vector<std::vector<std::int64_t>> detail::intersection_matrix_unchecked(const Complex& c,
-                                                                             const std::vector<Walk>& walks) {
+IntMatrix detail::intersection_matrix_unchecked(const Complex& c, const std::vector<Walk>& walks) {
   const size_t n = walks.size();
-  std::vector<std::vector<std::int64_t>> C(n, std::vector<std::int64_t>(n, 0));
+  IntMatrix C = IntMatrix::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   std::vector<std::int64_t> eta = large_vector<std::int64_t>(c.num_edges(), 0);  // scratch, reset after each row
   for (size_t i = 0; i < n; ++i) {
     auto crossings = left_push_crossings(c, walks[i]);
     for (auto [e, s] : crossings) eta[e] += s;
-    for (size_t j = 0; j < n; ++j) C[i][j] = evaluate_cochain(c, eta, walks[j]);
+    for (size_t j = 0; j < n; ++j) C(i, j) = evaluate_cochain(c, eta, walks[j]);
     for (auto [e, s] : crossings) eta[e] = 0;
   }
   return C;
 }
 
 std::int64_t intersection_number(const Complex& c, const Walk& a, const Walk& b) {
-  return intersection_matrix(c, {a, b})[0][1];
+  return intersection_matrix(c, {a, b})(0, 1);
 }
 
 std::int64_t evaluate_cochain(const Complex& c, const std::vector<std::int64_t>& x, const Walk& w) {

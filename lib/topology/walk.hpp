@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/complex.hpp"
+#include "homology/integer_matrix.hpp"  // IntMatrix
 
 namespace pm {
 
@@ -79,8 +80,7 @@ std::int64_t intersection_number(const Complex& complex, const Walk& a, const Wa
 
 /// Intersection matrix C_ij = walks[i]·walks[j] ([n×n], alternating). O(n · total length +
 /// degrees). Throws Error(usage) on a walk that is not closed.
-std::vector<std::vector<std::int64_t>> intersection_matrix(const Complex& complex,
-                                                           const std::vector<Walk>& walks);
+IntMatrix intersection_matrix(const Complex& complex, const std::vector<Walk>& walks);
 
 /// <x, walk>: the value of the [E] cochain x on the walk's chain. Exact (throws Error(internal)
 /// on int64 overflow, Error(usage) when x does not have E entries). Precondition: the steps name

@@ -182,11 +182,11 @@ TEST_CASE("involution-adapted basis on a small genus-1 surface with 2 holes: Re 
   RealSymplecticBasis rb = involution_adapted_basis(d, lengths_of(d.surface));
   const int G = d.double_genus;
   // ι_* is an involution reversing intersections: N² = I (checked independently of the normal form).
-  IntRowMatrix N = rb.involution;
+  const IntMatrix& N = rb.involution;
   for (int i = 0; i < 2 * G; ++i)
     for (int j = 0; j < 2 * G; ++j) {
       std::int64_t s = 0;
-      for (int l = 0; l < 2 * G; ++l) s += N[i][l] * N[l][j];
+      for (int l = 0; l < 2 * G; ++l) s += N(i, l) * N(l, j);
       CHECK(s == (i == j ? 1 : 0));
     }
   CHECK(rank_mod2(rb.K) == 2 * d.input_genus);  // = G + 1 − k (proofs/real-curves.md, Theorem 3)
@@ -195,7 +195,7 @@ TEST_CASE("involution-adapted basis on a small genus-1 surface with 2 holes: Re 
   const auto& omega = r.method("energy").omega;
   double defect = 0;
   for (int i = 0; i < G; ++i)
-    for (int j = 0; j < G; ++j) defect = std::max(defect, std::fabs(2 * omega.re(i, j) - double(rb.K[i][j])));
+    for (int j = 0; j < G; ++j) defect = std::max(defect, std::fabs(2 * omega.re(i, j) - double(rb.K(i, j))));
   MESSAGE("genus-1, 2 holes: max |2 Re Omega - K| = " << defect);
   CHECK(defect <= 1e-10);
   CHECK(r.method("energy").diagnostics.lambda_min_im > 0);
@@ -210,7 +210,7 @@ TEST_CASE("involution-adapted basis agrees with the genus-0 adapted basis: K = 0
   auto r = compute_period_matrices<double>(d.surface.complex, sq, rb.basis.dual_cochains);
   const auto& omega = r.method("energy").omega;
   for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) CHECK(std::fabs(2 * omega.re(i, j) - double(rb.K[i][j])) <= 1e-10);
+    for (int j = 0; j < 2; ++j) CHECK(std::fabs(2 * omega.re(i, j) - double(rb.K(i, j))) <= 1e-10);
   // Same surface as in the genus-0 adapted basis (two independent bases, one Sp(4,Z) class).
   PeriodResult<double> r0 = periods_of_double_genus0(s);
   CompareResult<double> c = compare_period_matrices<double>(as_complex(omega), as_complex(r0.method("energy").omega), 1e-9);
@@ -237,8 +237,8 @@ TEST_CASE("lion statue (genus 3, one boundary loop): double genus 6, Re Omega = 
   std::string k_text;
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) {
-      defect = std::max(defect, std::fabs(2 * omega.re(i, j) - double(rb.K[i][j])));
-      k_text += std::to_string(rb.K[i][j]) + (j < 5 ? " " : "; ");
+      defect = std::max(defect, std::fabs(2 * omega.re(i, j) - double(rb.K(i, j))));
+      k_text += std::to_string(rb.K(i, j)) + (j < 5 ? " " : "; ");
     }
   }
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

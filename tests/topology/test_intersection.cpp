@@ -50,8 +50,8 @@ void check_wedge_equals_intersection(const Complex& c, const std::vector<Walk>& 
   }
   for (size_t i = 0; i < walks.size(); ++i)
     for (size_t j = 0; j < walks.size(); ++j) {
-      CHECK(C[i][j] == -C[j][i]);
-      CHECK(wedge_integral(c, eta[i], eta[j]) == Rational(C[i][j]));
+      CHECK(C(i, j) == -C(j, i));
+      CHECK(wedge_integral(c, eta[i], eta[j]) == Rational(C(i, j)));
     }
 }
 
@@ -97,7 +97,7 @@ TEST_CASE("flat torus with τ = 1 + i: the diagonal cycle b' = a + b has a·b' =
   CHECK(intersection_number(c, a, d) == 1);
   CHECK(intersection_number(c, d, a) == -1);
   auto C = intersection_matrix(c, {a, d});
-  CHECK(C == std::vector<std::vector<std::int64_t>>{{0, 1}, {-1, 0}});
+  CHECK(same_matrix(C, IntMatrix{{0, 1}, {-1, 0}}));
   check_wedge_equals_intersection(c, {a, d});
 }
 
@@ -165,12 +165,12 @@ TEST_CASE("genus-2 octagon Δ-complex: the side loops are a basis with unimodula
   auto C = intersection_matrix(c, sides);
   // Each handle reads like the square torus (a east along the bottom side, b north along the next
   // side, then a⁻¹, b⁻¹), so a_i·b_i = +1 as on the flat torus; the two handles are orthogonal.
-  CHECK(C[0][2] == 1);
-  CHECK(C[1][3] == 1);
-  CHECK(C[0][1] == 0);
-  CHECK(C[0][3] == 0);
-  CHECK(C[1][2] == 0);
-  CHECK(C[2][3] == 0);
+  CHECK(C(0, 2) == 1);
+  CHECK(C(1, 3) == 1);
+  CHECK(C(0, 1) == 0);
+  CHECK(C(0, 3) == 0);
+  CHECK(C(1, 2) == 0);
+  CHECK(C(2, 3) == 0);
   check_wedge_equals_intersection(c, sides);
   // ∂(face 0) = spoke0 + a1 - spoke1 is null-homologous; spoke0 - spoke1 is homologous to -a1.
   Walk face_boundary{{0, 1}, {8, 1}, {1, -1}};
@@ -220,7 +220,7 @@ TEST_CASE("Poincaré dual: <η_a, c> = a·c and η_a closed on polycube surfaces
     auto C = intersection_matrix(c, sys.loops);
     for (size_t i = 0; i < sys.loops.size(); ++i) {
       auto eta = poincare_dual_cochain(c, sys.loops[i]);
-      for (size_t j = 0; j < sys.loops.size(); ++j) CHECK(evaluate_cochain(c, eta, sys.loops[j]) == C[i][j]);
+      for (size_t j = 0; j < sys.loops.size(); ++j) CHECK(evaluate_cochain(c, eta, sys.loops[j]) == C(i, j));
     }
   }
 }
@@ -250,7 +250,7 @@ TEST_CASE("intersection numbers are invariant under relabelling vertices and fac
       for (int& v : vs) v = vmap(v);
       mapped.push_back(walk_through(d, vs));
     }
-    CHECK(intersection_matrix(d, mapped) == C);
+    CHECK(same_matrix(intersection_matrix(d, mapped), C));
   }
 }
 

@@ -21,26 +21,6 @@ using namespace pm::test;
 
 namespace {
 
-IntRowMatrix transpose(const IntRowMatrix& m) {
-  IntRowMatrix t(m.size(), std::vector<std::int64_t>(m.size()));
-  for (size_t i = 0; i < m.size(); ++i)
-    for (size_t j = 0; j < m.size(); ++j) t[i][j] = m[j][i];
-  return t;
-}
-IntRowMatrix multiply(const IntRowMatrix& a, const IntRowMatrix& b) {
-  size_t n = a.size();
-  IntRowMatrix r(n, std::vector<std::int64_t>(n, 0));
-  for (size_t i = 0; i < n; ++i)
-    for (size_t k = 0; k < n; ++k)
-      for (size_t j = 0; j < n; ++j) r[i][j] += a[i][k] * b[k][j];
-  return r;
-}
-IntRowMatrix identity(size_t n) {
-  IntRowMatrix r(n, std::vector<std::int64_t>(n, 0));
-  for (size_t i = 0; i < n; ++i) r[i][i] = 1;
-  return r;
-}
-
 /// Kronecker-dual closed cochains ζ of loops γ: closed, <ζ_k, γ_j> = δ_jk, and the wedge matrix
 /// W_kl = ∫ ζ_k ∧ ζ_l equals C^{-T}, i.e. W Cᵀ = I (proofs/intersection.md, Corollary 5).
 void check_kronecker_system(const Complex& c, const std::vector<Walk>& loops,
@@ -49,7 +29,7 @@ void check_kronecker_system(const Complex& c, const std::vector<Walk>& loops,
   REQUIRE(duals.size() == n);
   auto C = intersection_matrix(c, loops);
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) CHECK(C[i][j] == -C[j][i]);
+    for (size_t j = 0; j < n; ++j) CHECK(C(i, j) == -C(j, i));
   CHECK(abs(exact_determinant(C)) == 1);
   std::vector<std::vector<Rational>> W(n, std::vector<Rational>(n));
   for (size_t k = 0; k < n; ++k) {
@@ -60,7 +40,7 @@ void check_kronecker_system(const Complex& c, const std::vector<Walk>& loops,
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j) {
       Rational s = 0;
-      for (size_t k = 0; k < n; ++k) s += W[i][k] * Rational(C[j][k]);  // (W Cᵀ)_ij
+      for (size_t k = 0; k < n; ++k) s += W[i][k] * Rational(C(j, k));  // (W Cᵀ)_ij
       CHECK(s == Rational(i == j ? 1 : 0));
     }
 }
@@ -70,16 +50,16 @@ void check_canonical_basis(const Complex& c, const SymplecticBasis& B, int genus
   CHECK(B.genus == genus);
   REQUIRE((int)B.cycles.size() == 2 * genus);
   REQUIRE((int)B.dual_cochains.size() == 2 * genus);
-  const IntRowMatrix J = symplectic_j(genus);
+  const IntMatrix J = symplectic_j(genus);
   CHECK(B.canonical);
-  CHECK(B.intersection == J);
+  CHECK(same_matrix(B.intersection, J));
   for (const Walk& w : B.cycles) CHECK(is_closed_walk(c, w));
-  CHECK(intersection_matrix(c, B.cycles) == J);
+  CHECK(same_matrix(intersection_matrix(c, B.cycles), J));
   // Independent: wedge of the Poincaré duals, exact rationals.
   std::vector<std::vector<std::int64_t>> eta;
   for (const Walk& w : B.cycles) eta.push_back(poincare_dual_cochain(c, w));
   for (int i = 0; i < 2 * genus; ++i)
-    for (int j = 0; j < 2 * genus; ++j) CHECK(wedge_integral(c, eta[i], eta[j]) == Rational(J[i][j]));
+    for (int j = 0; j < 2 * genus; ++j) CHECK(wedge_integral(c, eta[i], eta[j]) == Rational(J(i, j)));
   check_kronecker_system(c, B.cycles, B.dual_cochains);
 }
 
@@ -155,31 +135,31 @@ TEST_CASE("symplectic reduction over Z: Pᵀ C P = J for C = Qᵀ J Q, Q unimodu
   for (int g : {1, 2, 3}) {
     const int n = 2 * g;
     // Q = product of elementary unimodular matrices (fixed, deterministic).
-    IntRowMatrix Q = identity(n);
+    IntMatrix Q = IntMatrix::Identity(n, n);
     for (int t = 0; t < 3 * n; ++t) {
       int a = (5 * t + 1) % n, b = (3 * t + 2) % n;
       if (a == b) continue;
       std::int64_t q = (t % 5) - 2;
-      for (int k = 0; k < n; ++k) Q[k][a] += q * Q[k][b];
+      for (int k = 0; k < n; ++k) Q(k, a) += q * Q(k, b);
     }
     REQUIRE(abs(exact_determinant(Q)) == 1);
-    IntRowMatrix C = multiply(transpose(Q), multiply(symplectic_j(g), Q));
-    IntRowMatrix P = symplectic_change_of_basis(C);
-    CHECK(multiply(transpose(P), multiply(C, P)) == symplectic_j(g));
+    IntMatrix C = Q.transpose() * symplectic_j(g) * Q;
+    IntMatrix P = symplectic_change_of_basis(C);
+    CHECK(same_matrix(P.transpose() * C * P, symplectic_j(g)));
     CHECK(abs(exact_determinant(P)) == 1);
   }
   // Not unimodular (det 4) or singular: rejected.
-  IntRowMatrix C2{{0, 2}, {-2, 0}};
+  IntMatrix C2{{0, 2}, {-2, 0}};
   CHECK_THROWS_AS(symplectic_change_of_basis(C2), Error);
-  IntRowMatrix C0{{0, 0}, {0, 0}};
+  IntMatrix C0{{0, 0}, {0, 0}};
   CHECK_THROWS_AS(symplectic_change_of_basis(C0), Error);
-  IntRowMatrix notalt{{0, 1}, {1, 0}};
+  IntMatrix notalt{{0, 1}, {1, 0}};
   CHECK_THROWS_AS(symplectic_change_of_basis(notalt), Error);
   // A pairing that needs Euclid (no partner with ±1 initially): <x, w1> = 2, <x, w2> = 3.
-  IntRowMatrix C3{{0, 2, 3, 0}, {-2, 0, 0, 1}, {-3, 0, 0, 1}, {0, -1, -1, 0}};
+  IntMatrix C3{{0, 2, 3, 0}, {-2, 0, 0, 1}, {-3, 0, 0, 1}, {0, -1, -1, 0}};
   REQUIRE(abs(exact_determinant(C3)) == 1);
-  IntRowMatrix P3 = symplectic_change_of_basis(C3);
-  CHECK(multiply(transpose(P3), multiply(C3, P3)) == symplectic_j(2));
+  IntMatrix P3 = symplectic_change_of_basis(C3);
+  CHECK(same_matrix(P3.transpose() * C3 * P3, symplectic_j(2)));
 }
 
 TEST_CASE("greedy and seed systems: Kronecker duals, unimodular C, wedge matrix C^{-T}") {
@@ -204,12 +184,11 @@ TEST_CASE("greedy and seed systems: Kronecker duals, unimodular C, wedge matrix 
     // Same lattice: M_ij = <ζ_i, γ'_j> is the change of basis, integer unimodular, and the
     // intersection matrices are congruent: C' = Mᵀ C M.
     const int n = 2 * g;
-    IntRowMatrix M(n, std::vector<std::int64_t>(n));
+    IntMatrix M(n, n);
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) M[i][j] = evaluate_cochain(c, greedy.duals[i], seed.loops[j]);
+      for (int j = 0; j < n; ++j) M(i, j) = evaluate_cochain(c, greedy.duals[i], seed.loops[j]);
     CHECK(abs(exact_determinant(M)) == 1);
-    CHECK(multiply(transpose(M), multiply(intersection_matrix(c, greedy.loops), M)) ==
-          intersection_matrix(c, seed.loops));
+    CHECK(same_matrix(M.transpose() * intersection_matrix(c, greedy.loops) * M, intersection_matrix(c, seed.loops)));
     CHECK(seed_homology_basis(c) == seed.loops);
     CHECK(seed_cohomology_basis(c) == seed.duals);
   }
@@ -264,7 +243,7 @@ TEST_CASE("user cycles: basis check, non-canonical C reported, duals Kronecker")
   check_canonical_basis(c, B, 1);
   auto R = symplectic_basis_from_walks(c, {b, a});
   CHECK_FALSE(R.canonical);
-  CHECK(R.intersection == IntRowMatrix{{0, -1}, {1, 0}});
+  CHECK(same_matrix(R.intersection, IntMatrix{{0, -1}, {1, 0}}));
   check_kronecker_system(c, R.cycles, R.dual_cochains);
   Walk ab = a;
   ab.insert(ab.end(), b.begin(), b.end());
@@ -316,7 +295,7 @@ TEST_CASE("reference meshes: eight, elephant, kitten, fertility, botijo, seahors
       check_kronecker_system(s.complex, seed.loops, seed.duals);
       continue;
     }
-    CHECK(intersection_matrix(s.complex, B.cycles) == symplectic_j(genus));
+    CHECK(same_matrix(intersection_matrix(s.complex, B.cycles), symplectic_j(genus)));
     for (int k = 0; k < 2 * genus; ++k) {
       CHECK(is_closed_cochain(s.complex, B.dual_cochains[k]));
       for (int j = 0; j < 2 * genus; ++j) CHECK(evaluate_cochain(s.complex, B.dual_cochains[k], B.cycles[j]) == (j == k));
@@ -335,7 +314,7 @@ TEST_CASE("timing: ~1M-face genus-2 polycube surface") {
   for (const Walk& w : B.cycles) length += w.size();
   MESSAGE("polycube genus 2: F = " << s.complex.num_faces() << ", basis in " << ms << " ms wall, " << cpu_ms
                                    << " ms cpu, total cycle length " << length);
-  CHECK(B.intersection == symplectic_j(2));
+  CHECK(same_matrix(B.intersection, symplectic_j(2)));
 }
 
 TEST_CASE("greedy loops: the indexed-heap Dijkstra and Kruskal give the textbook lazy-queue loops, ties included") {
@@ -356,7 +335,7 @@ TEST_CASE("greedy loops: the indexed-heap Dijkstra and Kruskal give the textbook
     no_duals.dual_cochains = false;
     const SymplecticBasis without = compute_symplectic_basis(s.complex, s.lengths, no_duals);
     CHECK(without.cycles == with.cycles);
-    CHECK(without.intersection == with.intersection);
+    CHECK(same_matrix(without.intersection, with.intersection));
     CHECK(without.dual_cochains.empty());
     CHECK(with.dual_cochains.size() == with.cycles.size());
   }
