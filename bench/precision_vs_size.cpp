@@ -41,9 +41,7 @@
 //   sensitivity          max over 8 seeded random symmetric δH of
 //                        (max|δΩ| / max|Ω|) / (max|δH| / max|H|) for Ω = period_energy(H), at
 //                        256 bits with |δH| = 1e-40 |H| (a relative condition number of H ↦ Ω)
-#define IntMatrix TopologyIntMatrix  // topology/ and period/ each name a different pm::IntMatrix
 #include "topology/symplectic.hpp"
-#undef IntMatrix
 
 #include <Eigen/Eigenvalues>
 #include <chrono>
