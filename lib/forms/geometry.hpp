@@ -14,7 +14,7 @@ struct Geometry {
   std::vector<T> sq_length;  ///< [E] squared length of each edge
   std::vector<T> area;       ///< [F] area of each face (> 0)
   std::vector<T> cot;        ///< [3F] cot of the angle at the corner OPPOSITE half-edge h (corner i+2 for h=3f+i)
-  std::vector<T> weight;     ///< [E] cotan weight w_e = 1/2 sum of cot over the half-edges of e (seed eq. 22/23)
+  std::vector<T> weight;     ///< [E] cotan weight w_e = 1/2 sum of cot over the half-edges of e (Gu, Wang and Yau (2004), eq. 22/23)
   int negative_weights = 0;  ///< number of edges with w_e < 0 (non-Delaunay edges)
 };
 

@@ -1,4 +1,4 @@
-// periodmatrix: discrete harmonic representatives of closed integer 1-cochains (seed §4.3.1).
+// periodmatrix: discrete harmonic representatives of closed integer 1-cochains (Gu, Wang and Yau (2004), §4.3.1).
 // Proofs: proofs/harmonic.md.
 #pragma once
 #include <Eigen/Dense>
@@ -29,13 +29,13 @@ DenseMatrixT<T> cochains_to_matrix(const std::vector<std::vector<std::int64_t>>&
 
 /// Divergence δ0ᵀ W ω (V×K) of the cochains in the columns of `forms` (E×K): at vertex u,
 /// sum over edges e of w_e ω(e) ([u = head e] − [u = tail e]). Zero iff the form is harmonic
-/// (seed eq. 30 up to sign).
+/// (Gu, Wang and Yau (2004), eq. 30 up to sign).
 template <class T>
 DenseMatrixT<T> weighted_divergence(const Complex& complex, const std::vector<T>& weights,
                                     const DenseMatrixT<T>& forms);
 
 /// The energy (Gram) matrix H = Fᵀ diag(w) F (K×K) of the forms in the columns of F (E×K),
-/// H_kl = sum_e w_e h_k(e) h_l(e), loops included (seed eq. 21).
+/// H_kl = sum_e w_e h_k(e) h_l(e), loops included (Gu, Wang and Yau (2004), eq. 21).
 template <class T>
 DenseMatrixT<T> energy_matrix(const std::vector<T>& weights, const DenseMatrixT<T>& forms);
 

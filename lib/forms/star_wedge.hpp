@@ -1,4 +1,4 @@
-// periodmatrix: the star-wedge product (seed Definition 3.5). The published quadratic form
+// periodmatrix: the star-wedge product (Gu, Wang and Yau (2004), Definition 3.5). The published quadratic form
 // (eq. 20) is negative definite on every triangle and therefore wrong; the corrected form agrees
 // with the cotan energy on closed cochains. Proof and worked example: proofs/star-wedge.md §2-§4.
 #pragma once
@@ -12,7 +12,7 @@ namespace pm {
 
 enum class StarWedgeForm {
   corrected,  ///< G = 1/(8A) [[2l0², l0²+l1²−l2², l0²+l2²−l1²], ...] (proofs/star-wedge.md)
-  published,  ///< seed eq. 20: 1/(24A) with −4l_i² on the diagonal (negative definite)
+  published,  ///< Gu, Wang and Yau (2004), eq. 20: 1/(24A) with −4l_i² on the diagonal (negative definite)
 };
 
 /// The 3×3 quadratic form G of one face, indexed by the face's half-edges 3f+i (i = 0,1,2), from

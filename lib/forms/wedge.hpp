@@ -1,4 +1,4 @@
-// periodmatrix: the discrete wedge product of 1-cochains (seed Definition 3.4, eq. 16, which is
+// periodmatrix: the discrete wedge product of 1-cochains (Gu, Wang and Yau (2004), Definition 3.4, eq. 16, which is
 // correct as published) and the wedge matrix of a family of forms. Proof: proofs/star-wedge.md §1.
 #pragma once
 #include <Eigen/Dense>

@@ -1,7 +1,7 @@
 // periodmatrix: period matrices from discrete harmonic forms. Two methods:
 //  * energy (default): the symplectic-SPD "geometric mean" Qn = H # (Jᵀ H⁻¹ J) of the energy Gram
 //    matrix H, read as Qn = Q(Ω); symmetric Ω with Im Ω > 0, exactly Sp(2g,Z)-covariant.
-//  * gwy: the seed's conjugate forms (eq. 33: W Λ = H) and holomorphic forms h + i*h, in two
+//  * gwy: Gu, Wang and Yau's (2004) conjugate forms (eq. 33: W Λ = H) and holomorphic forms h + i*h, in two
 //    readings of its normalisation.
 // Conventions: cycles (a_1..a_g, b_1..b_g) with intersection matrix J = [[0, I], [−I, 0]];
 // index blocks a = 0..g−1, b = g..2g−1; forms h_k Kronecker dual to the cycles; Ω = X + iY.
@@ -40,7 +40,7 @@ PmMatrix<T> symplectic_gram(const PmMatrix<T>& H);
 /// Energy method: Qn = symplectic_gram(H), Y = (Qn_bb)⁻¹, X = −Qn_ab Y (J used, not a measured W).
 template <class T>
 PeriodMatrix<T> period_energy(const PmMatrix<T>& H);
-/// Seed method with S = W⁻¹ H (measured W), in the given reading. Throws Error(numerical_failure)
+/// Gu, Wang and Yau's (2004) method with S = W⁻¹ H (measured W), in the given reading. Throws Error(numerical_failure)
 /// if the normalisation is singular (S_ab singular for reading 1, I + iS_aa for reading 2).
 template <class T>
 PeriodMatrix<T> period_gwy(const PmMatrix<T>& H, const PmMatrix<T>& W, GwyReading reading);

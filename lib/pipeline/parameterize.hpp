@@ -1,4 +1,4 @@
-// periodmatrix: texture coordinates from holomorphic 1-forms (seed Section 6, Figures 6.3/6.4).
+// periodmatrix: texture coordinates from holomorphic 1-forms (Gu, Wang and Yau (2004), Section 6, Figures 6.3/6.4).
 // A closed complex-valued 1-form φ = α + iβ on a triangulated surface is integrated over a
 // fundamental domain (the surface cut open along the edges not crossed by a dual spanning tree),
 // giving per-corner coordinates w = u + iv: a parameterisation of the cut surface, conformal in
@@ -24,7 +24,7 @@ enum class HolomorphicMethod {
   energy,  ///< Re φ_j has periods (e_j; X e_j), Im φ_j the harmonic form with periods (0; Y e_j),
            ///< Ω = X + iY of the energy method (period_energy): Im φ_j is "the star" of Re φ_j
            ///< read off its periods.
-  gwy,     ///< the seed's discrete conjugate *h_k = Σ_m S_mk h_m, S = W⁻¹H, reading 1:
+  gwy,     ///< Gu, Wang and Yau's (2004) discrete conjugate *h_k = Σ_m S_mk h_m, S = W⁻¹H, reading 1:
            ///< φ_j = Σ_k x_kj (h_k + i *h_k) with x = (I; −S_ab⁻¹ S_aa) (period_gwy).
 };
 
@@ -90,7 +90,7 @@ struct ParameterizeOptions {
 };
 
 /// Everything a picture of the holomorphic forms needs, on the working closed surface: the input
-/// when closed, its double (seed Algorithm 5) when open. Faces 0..F−1 of the double are the input
+/// when closed, its double (Gu, Wang and Yau (2004), Algorithm 5) when open. Faces 0..F−1 of the double are the input
 /// faces with their corners unchanged, so uv[j] restricted to them texture the input mesh.
 template <class T>
 struct SurfaceParameterization {

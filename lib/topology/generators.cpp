@@ -331,7 +331,7 @@ GeneratorSystem seed_generators(const Complex& c, int root_vertex, int root_face
   }
   if ((int)t.face_order.size() != F) throw Error(ErrorCode::internal, "peeling did not reach every face");
   // Algorithm 2: spanning tree of the cut graph (edges not glued) by breadth-first search.
-  // (The seed's step 3 prunes dangling cut-graph edges first; those are bridges of the cut
+  // (Gu, Wang and Yau's (2004) step 3 prunes dangling cut-graph edges first; those are bridges of the cut
   // graph, in every spanning tree, so the 2g leftover edges are the same.)
   VertexStar star(c);
   t.parent_halfedge.assign(V, -1);

@@ -3,7 +3,7 @@
 //  * greedy_generators: the greedy shortest system of loops of Erickson & Whittlesey (2005):
 //    shortest-path tree T from the root + maximum-weight spanning tree of the dual graph on the
 //    edges not in T (weight of e = length of its loop).
-//  * seed_generators: the seed's own route (Gu-Wang-Yau, Algorithms 1-3): fundamental domain by
+//  * seed_generators: Gu, Wang and Yau's (2004) own route (Algorithms 1-3): fundamental domain by
 //    breadth-first face peeling (its gluing edges are the cotree), spanning tree of the cut graph,
 //    cohomology by reverse peeling.
 // Both need a closed, connected, orientable complex; genus g = (2 - χ)/2.
@@ -34,16 +34,16 @@ struct GeneratorSystem {
 GeneratorSystem greedy_generators(const Complex& complex, const std::vector<double>& edge_lengths,
                                   int root_vertex = 0, bool with_duals = true);
 
-/// Seed Algorithms 1-3: faces peeled breadth-first from root_face (each face glued along the first
+/// Gu, Wang and Yau (2004), Algorithms 1-3: faces peeled breadth-first from root_face (each face glued along the first
 /// of its half-edges 3f, 3f+1, 3f+2 whose twin face is already in the domain), cut graph = edges
 /// not glued, its spanning tree by breadth-first search from root_vertex (half-edges in index
 /// order), loops as in Algorithm 2, cochains by reverse peeling (Algorithm 3, with the free
 /// value always put on the gluing edge).
 GeneratorSystem seed_generators(const Complex& complex, int root_vertex = 0, int root_face = 0);
 
-/// Seed Algorithm 2: the 2g loops of seed_generators.
+/// Gu, Wang and Yau (2004), Algorithm 2: the 2g loops of seed_generators.
 std::vector<Walk> seed_homology_basis(const Complex& complex, int root_vertex = 0, int root_face = 0);
-/// Seed Algorithm 3: the 2g closed cochains of seed_generators, <ω_k, γ_j> = δ_jk.
+/// Gu, Wang and Yau (2004), Algorithm 3: the 2g closed cochains of seed_generators, <ω_k, γ_j> = δ_jk.
 std::vector<std::vector<std::int64_t>> seed_cohomology_basis(const Complex& complex, int root_vertex = 0,
                                                              int root_face = 0);
 

@@ -1,6 +1,6 @@
 // periodmatrix: closed edge walks on a closed orientable Δ-complex, their exact algebraic
 // intersection numbers (via the left-push Poincaré dual cochain) and the exact discrete wedge
-// integral of two 1-cochains (seed eq. 16).
+// integral of two 1-cochains (Gu, Wang and Yau (2004), eq. 16).
 //
 // Conventions (proofs/intersection.md):
 //  * A walk step (edge, dir) traverses `edge` along (+1) or against (-1) its orientation; its
@@ -88,7 +88,7 @@ IntMatrix intersection_matrix(const Complex& complex, const std::vector<Walk>& w
 std::int64_t evaluate_cochain(const Complex& complex, const std::vector<std::int64_t>& x,
                               const Walk& walk);
 
-/// Exact Σ_f (x∧y)(f) of seed eq. 16, (x∧y)(f) = 1/6 det[[x(e0),x(e1),x(e2)],[y(e0),y(e1),y(e2)],
+/// Exact Σ_f (x∧y)(f) of Gu, Wang and Yau (2004), eq. 16, (x∧y)(f) = 1/6 det[[x(e0),x(e1),x(e2)],[y(e0),y(e1),y(e2)],
 /// [1,1,1]] with e_i = half-edge 3f+i valued sign(h)·x(edge(h)). For closed x, y on a closed
 /// surface it depends only on the cohomology classes and ∫ η_a ∧ η_b = a·b
 /// (proofs/intersection.md, Theorems 3-4). x, y: [E].
