@@ -10,6 +10,7 @@
 #include "forms/intrinsic_delaunay.hpp"
 #include "forms/star_wedge.hpp"
 #include "forms/wedge.hpp"
+#include "period/error_estimate.hpp"  // max_abs_entry
 #include "solve/symmetric_eigen.hpp"
 #include "solve/scalar.hpp"
 
@@ -39,15 +40,6 @@ Mat<T> symmetric_function(const Mat<T>& A, F f) {
     D(i, i) = f(l);
   }
   return V * D * V.transpose();
-}
-
-template <class T>
-T max_abs(const Mat<T>& A) {
-  T m = 0;
-  for (Eigen::Index i = 0; i < A.rows(); ++i)
-    for (Eigen::Index j = 0; j < A.cols(); ++j)
-      if (abs_s(T(A(i, j))) > m) m = abs_s(T(A(i, j)));
-  return m;
 }
 
 template <class T>
@@ -225,8 +217,8 @@ MethodResult<T> evaluate_method(const std::string& name, const PmMatrix<T>& H,
   const Eigen::Index g = H.rows() / 2;
   if (g == 0) return r;
   auto& d = r.diagnostics;
-  d.symmetry_defect = std::max(max_abs<T>(Mat<T>(r.omega.re - r.omega.re.transpose())),
-                               max_abs<T>(Mat<T>(r.omega.im - r.omega.im.transpose())));
+  d.symmetry_defect = std::max(max_abs_entry<T>(Mat<T>(r.omega.re - r.omega.re.transpose())),
+                               max_abs_entry<T>(Mat<T>(r.omega.im - r.omega.im.transpose())));
   d.im_eigenvalues = symmetric_eigenvalues<T>(r.omega.im);
   d.lambda_min_im = d.im_eigenvalues.front();
   for (Eigen::Index j = 0; j < g; ++j) {
@@ -245,7 +237,7 @@ MethodResult<T> evaluate_method(const std::string& name, const PmMatrix<T>& H,
     const IntMatrix& M = test_set[t];
     PeriodMatrix<T> moved = method_by_name<T>(name, transform_gram<T>(M, H), transform_gram<T>(M, W));
     PeriodMatrix<T> acted = apply_symplectic<T>(M, r.omega, Symmetrise::no);
-    T defect = std::max(max_abs<T>(Mat<T>(moved.re - acted.re)), max_abs<T>(Mat<T>(moved.im - acted.im)));
+    T defect = std::max(max_abs_entry<T>(Mat<T>(moved.re - acted.re)), max_abs_entry<T>(Mat<T>(moved.im - acted.im)));
     if (defect > d.covariance_defect) d.covariance_defect = defect;
   }
   PeriodBounds<T> b = period_bounds<T>(H);
@@ -359,10 +351,10 @@ PeriodResult<T> compute_period_matrices(const Complex& complex, const std::vecto
   out.W = wedge_matrix<T>(*work_complex, hf.forms);
   out.S = solve_general<T>(out.W, out.H, "wedge matrix W");
   Mat<T> J = standard_symplectic<T>(g);
-  out.w_minus_j = max_abs<T>(Mat<T>(out.W - J));
-  out.s_squared_plus_identity = max_abs<T>(Mat<T>(out.S * out.S + Mat<T>::Identity(2 * g, 2 * g)));
+  out.w_minus_j = max_abs_entry<T>(Mat<T>(out.W - J));
+  out.s_squared_plus_identity = max_abs_entry<T>(Mat<T>(out.S * out.S + Mat<T>::Identity(2 * g, 2 * g)));
   Mat<T> star = star_wedge_matrix<T>(*work_complex, geometry, hf.forms, StarWedgeForm::corrected);
-  out.star_wedge_defect = max_abs<T>(Mat<T>(star - out.H)) / max_abs<T>(out.H);
+  out.star_wedge_defect = max_abs_entry<T>(Mat<T>(star - out.H)) / max_abs_entry<T>(out.H);
   for (const char* name : {"energy", "gwy", "gwy-reading2"})
     out.methods.push_back(evaluate_method<T>(name, out.H, out.W));
   out.bounds = period_bounds<T>(out.H);
