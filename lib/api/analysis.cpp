@@ -423,7 +423,8 @@ void numeric_stages(const Surface& input, const DoubledSurface* d, const Symplec
   a.threads = resolved_threads(po.harmonic.solver);
   a.blas_threads = resolved_blas_threads(po.harmonic.solver);
   po.intrinsic_delaunay = options.intrinsic_delaunay;
-  po.keep_harmonic_forms = options.keep_forms || options.error_estimate;
+  po.keep_harmonic_forms = options.keep_forms;
+  po.estimate_inputs = options.error_estimate;
   // The harmonic stages (factor, solves, condition) reach options.progress, timed from analyze().
   if (options.progress) po.harmonic.progress = [&clock](std::string_view stage, double) { clock.done(stage); };
   auto t0 = Clock::now();
@@ -454,8 +455,8 @@ void numeric_stages(const Surface& input, const DoubledSurface* d, const Symplec
   a.star_wedge_defect_text = text6(r.star_wedge_defect);
   if (options.error_estimate) {
     auto te = Clock::now();
-    a.error_estimate = summary_of<T>(estimate_period_error<T>(complex, sq, basis.dual_cochains, po, r));
-    a.timings.error_estimate_s = seconds_since(te);
+    a.error_estimate = summary_of<T>(estimate_period_error<T>(r));
+    a.timings.error_estimate_s = r.seconds_estimate_inputs + seconds_since(te);
     clock.done("error_estimate");
   }
   if (options.verify) {

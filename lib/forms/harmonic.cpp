@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <type_traits>
 
@@ -229,6 +230,7 @@ HarmonicForms<T> harmonic_projection(const Complex& complex, const Geometry<T>& 
   HarmonicThreadScope thread_scope(resolved_threads(options.solver));
   const Eigen::Index K = omega.cols();
   out.residual.assign(K, T(0));
+  out.residual_in_u = Eigen::MatrixXd::Zero(V, K);
   if (K == 0 || V == 0) {
     out.forms = omega;
     out.potentials = DenseMatrixT<T>::Zero(V, K);
@@ -273,6 +275,11 @@ HarmonicForms<T> harmonic_projection(const Complex& complex, const Geometry<T>& 
         mpfr_add(scale.ptr(u), scale.ptr(u), t, MPFR_RNDN);
         mpfr_add(scale.ptr(v), scale.ptr(v), t, MPFR_RNDN);
       }
+      const long bits = static_cast<long>(ScalarTraits<T>::bits());  // u = 2^-bits
+      for (int u = 0; u < V; ++u) {
+        mpfr_mul_2si(t, div.ptr(u), bits, MPFR_RNDN);  // exact
+        out.residual_in_u(u, k) = std::fabs(mpfr_get_d(t, MPFR_RNDA));
+      }
       int num = 0, den = 0;
       for (int u = 1; u < V; ++u) {
         if (mpfr_cmpabs(div.ptr(u), div.ptr(num)) > 0) num = u;
@@ -303,6 +310,9 @@ HarmonicForms<T> harmonic_projection(const Complex& complex, const Geometry<T>& 
         scale(v, k) += t;
       }
     }
+    const T inverse_u = T(1) / unit_roundoff<T>();  // a power of two: exact
+    for (Eigen::Index k = 0; k < K; ++k)
+      for (int u = 0; u < V; ++u) out.residual_in_u(u, k) = std::fabs(to_double(T(div(u, k) * inverse_u)));
     for (Eigen::Index k = 0; k < K; ++k) {
       T num = 0, den = 0;
       for (int u = 0; u < V; ++u) {

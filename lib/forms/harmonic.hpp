@@ -56,6 +56,10 @@ struct HarmonicForms {
   DenseMatrixT<T> forms;          ///< E×K: column k is h_k = ω_k + δ0 f_k, harmonic, same periods
   DenseMatrixT<T> potentials;     ///< V×K: f_k, with f_k(pinned) = 0
   std::vector<T> residual;        ///< [K] max_u |δ0ᵀWh_k(u)| / max_u sum_{e∋u} |w_e h_k(e)|
+  /// V×K: the computed divergence |fl(δ0ᵀWh_k)(u)| divided by T's unit roundoff, in double (rounded
+  /// up for MPFR, to nearest otherwise): the residual in units of u, whatever T's exponent range
+  /// (for the error estimate, proofs/error-bounds.md §2b).
+  Eigen::MatrixXd residual_in_u;
   T max_residual = 0;
   SolveReport solve;
   double lambda_max = 0, lambda_min = 0;  ///< estimates for the pinned Laplacian (0 if not run)

@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <type_traits>
 
 #include "core/error.hpp"
 #include "forms/geometry.hpp"
 #include "forms/harmonic.hpp"
-#include "forms/intrinsic_delaunay.hpp"
 
 namespace pm {
 
@@ -53,116 +51,112 @@ T max_abs_entry(const PmMatrix<T>& m) {
 
 namespace {
 
-/// Potentials f with h − ω = δf on a spanning tree from vertex 0 (magnitudes only: they bound the
-/// rounding of forming h = ω + f_head − f_tail).
+/// Relative safety factor of the double evaluation (proofs/error-bounds.md §2b): every bound below is
+/// built from nonnegative doubles by +, ×, ÷, √ with at most 2^31 roundings on any path, so the exact
+/// value is at most (1 + 2^-53)^(2^31) < 1 + 2^-21 times the computed one; 1 + 2^-19 also absorbs the
+/// rounding of the multiplication by the factor itself.
+constexpr double kDoubleSafety = 1 + 0x1p-19;
+
+/// |x| in double (to nearest; one rounding, covered by kDoubleSafety).
 template <class T>
-std::vector<T> tree_potentials(const Complex& c, const PmMatrix<T>& forms, const PmMatrix<T>& omega, int k) {
-  const int V = c.num_vertices, E = c.num_edges();
-  std::vector<std::vector<int>> adj(V);
-  for (int e = 0; e < E; ++e) {
-    if (c.edge_tail(e) == c.edge_head(e)) continue;
-    adj[c.edge_tail(e)].push_back(e);
-    adj[c.edge_head(e)].push_back(e);
-  }
-  std::vector<T> f(V, T(0));
-  std::vector<char> seen(V, 0);
-  std::queue<int> q;
-  q.push(0);
-  seen[0] = 1;
-  while (!q.empty()) {
-    int u = q.front();
-    q.pop();
-    for (int e : adj[u]) {
-      int t = c.edge_tail(e), h = c.edge_head(e);
-      int v = t == u ? h : t;
-      if (seen[v]) continue;
-      seen[v] = 1;
-      T d = forms(e, k) - omega(e, k);  // f(head) − f(tail)
-      f[v] = t == u ? T(f[u] + d) : T(f[u] - d);
-      q.push(v);
-    }
-  }
-  return f;
+double abs_double(const T& x) {
+  return std::fabs(to_double(x));
 }
 
-/// Phase 1 (proofs/error-bounds.md §2): weight errors δw_e. Per face, for the corner opposite a
-/// side of squared length a, |δcot| ≤ 5u (a+b+c)/(4A) + 10u |cot| (1 + (a+b+c)²/(16A²)).
+}  // namespace
+
 template <class T>
-std::vector<T> weight_errors(const Complex& c, const Geometry<T>& geo, const T& u) {
-  std::vector<T> dw(c.num_edges(), T(0));
+GramRoundingInU gram_rounding_in_u(const Complex& c, const Geometry<T>& geo, const HarmonicForms<T>& hf,
+                                   const std::vector<std::vector<std::int64_t>>& cochains) {
+  const int V = c.num_vertices, E = c.num_edges(), n = static_cast<int>(hf.forms.cols());
+  if (hf.forms.rows() != E || hf.potentials.rows() != V || hf.residual_in_u.rows() != V ||
+      static_cast<int>(cochains.size()) != n || static_cast<int>(geo.weight.size()) != E)
+    throw Error(ErrorCode::usage, "gram_rounding_in_u: sizes of the complex, geometry and forms disagree");
+  // u in double; it underflows to 0 only above ~1070 bits, where it multiplies second-order terms only.
+  const double u = to_double(unit_roundoff<T>());
+  // Phase 1 (§2): per face, for the corner opposite a side of squared length a,
+  // |δcot|/u ≤ 5 (a+b+c)/(4A) + 10 |cot| (1 + (a+b+c)²/(16A²)); δw_e = ½ Σ |δcot|.
+  std::vector<double> dw(E, 0.0), w(E);
   for (int f = 0; f < c.num_faces(); ++f) {
-    T s = 0;
-    for (int i = 0; i < 3; ++i) s += geo.sq_length[c.he_edge[3 * f + i]];
-    T fourA = 4 * geo.area[f];
-    T shape = 1 + (s * s) / (fourA * fourA);
+    double s = 0;
+    for (int i = 0; i < 3; ++i) s += abs_double(geo.sq_length[c.he_edge[3 * f + i]]);
+    const double fourA = 4 * abs_double(geo.area[f]);
+    const double shape = 1 + (s * s) / (fourA * fourA);
     for (int i = 0; i < 3; ++i) {
-      int he = 3 * f + i;
-      T dcot = 5 * u * s / fourA + 10 * u * abs_s(T(geo.cot[he])) * shape;
-      dw[c.he_edge[he]] += dcot / 2;
+      const int he = 3 * f + i;
+      dw[c.he_edge[he]] += (5 * s / fourA + 10 * abs_double(geo.cot[he]) * shape) / 2;
     }
   }
-  return dw;
-}
-
-/// Phase 2: per form k, the rounding ε_e of h_e = ω_e + f_head − f_tail (eps, E×2g) and the
-/// vertex residual bound ‖r_k‖₂ (returned).
-template <class T>
-std::vector<T> residual_norms(const Complex& c, const Geometry<T>& geo, const std::vector<T>& dw,
-                              const PmMatrix<T>& h, const PmMatrix<T>& omega, const T& u, PmMatrix<T>& eps) {
-  const int V = c.num_vertices, E = c.num_edges(), n = static_cast<int>(h.cols());
-  PmMatrix<T> div = weighted_divergence<T>(c, geo.weight, h);
-  eps.resize(E, n);
-  std::vector<T> rnorm(n, T(0));
+  for (int e = 0; e < E; ++e) w[e] = abs_double(geo.weight[e]);
   std::vector<int> degree(V, 0);
   for (int e = 0; e < E; ++e)
     if (c.edge_tail(e) != c.edge_head(e)) {
       ++degree[c.edge_tail(e)];
       ++degree[c.edge_head(e)];
     }
+  // Phase 2: ε_e/u = 2(|ω_e| + |f_tail| + |f_head|) bounds the rounding of forming h = ω + f_head − f_tail
+  // (f: the computed potentials), and the vertex residual bound ‖r_k‖₂/u.
+  Eigen::MatrixXd h(E, n), eps(E, n);
+  GramRoundingInU out;
+  out.residual_norm.assign(n, 0.0);
+  std::vector<double> f(V), rho(V), scale(V);
   for (int k = 0; k < n; ++k) {
-    std::vector<T> f = tree_potentials<T>(c, h, omega, k);
-    for (int e = 0; e < E; ++e)
-      eps(e, k) = 2 * u * (abs_s(T(omega(e, k))) + abs_s(f[c.edge_tail(e)]) + abs_s(f[c.edge_head(e)]));
-    std::vector<T> rho(V, T(0)), scale(V, T(0));
-    for (int v = 0; v < V; ++v) rho[v] = abs_s(T(div(v, k)));
+    for (int v = 0; v < V; ++v) f[v] = abs_double(hf.potentials(v, k));
     for (int e = 0; e < E; ++e) {
-      int a = c.edge_tail(e), b = c.edge_head(e);
+      h(e, k) = abs_double(hf.forms(e, k));
+      eps(e, k) = 2 * (std::fabs(static_cast<double>(cochains[k][e])) + f[c.edge_tail(e)] + f[c.edge_head(e)]);
+    }
+    for (int v = 0; v < V; ++v) {
+      rho[v] = hf.residual_in_u(v, k);
+      scale[v] = 0;
+    }
+    for (int e = 0; e < E; ++e) {
+      const int a = c.edge_tail(e), b = c.edge_head(e);
       if (a == b) continue;
-      T s = abs_s(T(geo.weight[e] * h(e, k)));
-      T extra = abs_s(geo.weight[e]) * eps(e, k) + dw[e] * abs_s(T(h(e, k)));
-      scale[a] += s;
-      scale[b] += s;
+      const double t = w[e] * h(e, k), extra = w[e] * eps(e, k) + dw[e] * h(e, k);
+      scale[a] += t;
+      scale[b] += t;
       rho[a] += extra;
       rho[b] += extra;
     }
-    T sum = 0;
+    double sum = 0;
     for (int v = 0; v < V; ++v) {
-      T r = rho[v] + T(degree[v] + 2) * u * scale[v] * (1 + T(degree[v] + 2) * u);
+      const double d = degree[v] + 2;
+      const double r = rho[v] + d * scale[v] * (1 + d * u);
       sum += r * r;
     }
-    rnorm[k] = sqrt_s(sum);
+    out.residual_norm[k] = kDoubleSafety * std::sqrt(sum);
   }
-  return rnorm;
-}
-
-/// Phase 3: ΔH_kl = ‖r_k‖‖r_l‖/λ₂ + rounding of forming h and H and of the weights; fills the
-/// residual, rounding and h_error terms of `est`.
-template <class T>
-PmMatrix<T> gram_error(const Complex& c, const Geometry<T>& geo, const std::vector<T>& dw, const PmMatrix<T>& h,
-                       const PmMatrix<T>& eps, const std::vector<T>& rnorm, const T& u, ErrorEstimate<T>& est) {
-  const int E = c.num_edges(), n = static_cast<int>(h.cols());
-  PmMatrix<T> dH(n, n);
-  T inf = std::numeric_limits<double>::infinity();
+  // Phase 3 (rounding part of ΔH): Σ_e |w|(ε_k|h_l| + |h_k|ε_l + ε_kε_l) + ((E+2)u|w| + δw)|h_k||h_l|, / u.
+  out.rounding = Eigen::MatrixXd::Zero(n, n);
+  const double sum_bound = static_cast<double>(E) + 2;
   for (int k = 0; k < n; ++k)
     for (int l = k; l < n; ++l) {
-      T rounding = 0;
-      for (int e = 0; e < E; ++e) {
-        T w = abs_s(geo.weight[e]);
-        T hk = abs_s(T(h(e, k))), hl = abs_s(T(h(e, l)));
-        rounding += w * (eps(e, k) * hl + hk * eps(e, l) + eps(e, k) * eps(e, l)) +
-                    (T(E + 2) * u * w + dw[e]) * hk * hl;
-      }
-      T residual = est.lambda2 > 0 ? T(rnorm[k] * rnorm[l] / T(est.lambda2)) : inf;
+      double r = 0;
+      for (int e = 0; e < E; ++e)
+        r += w[e] * (eps(e, k) * h(e, l) + h(e, k) * eps(e, l) + u * eps(e, k) * eps(e, l)) +
+             (sum_bound * w[e] + dw[e]) * h(e, k) * h(e, l);
+      out.rounding(k, l) = out.rounding(l, k) = kDoubleSafety * r;
+    }
+  return out;
+}
+
+namespace {
+
+/// Phase 3: ΔH_kl = ‖r_k‖‖r_l‖/λ₂ + rounding of forming h and H and of the weights, back in T (×u², ×u);
+/// fills the residual, rounding and h_error terms of `est`.
+template <class T>
+PmMatrix<T> gram_error(const GramRoundingInU& g, ErrorEstimate<T>& est) {
+  const int n = static_cast<int>(g.rounding.rows());
+  const T u = unit_roundoff<T>();
+  PmMatrix<T> dH(n, n);
+  const T inf = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k)
+    for (int l = k; l < n; ++l) {
+      T residual = est.lambda2 > 0
+                       ? T(T(kDoubleSafety * g.residual_norm[k] * g.residual_norm[l] / est.lambda2) * u * u)
+                       : inf;
+      T rounding = T(g.rounding(k, l)) * u;
       dH(k, l) = dH(l, k) = residual + rounding;
       if (residual > est.residual_term) est.residual_term = residual;
       if (rounding > est.rounding_term) est.rounding_term = rounding;
@@ -266,35 +260,16 @@ int correct_digits_of(const ErrorEstimate<T>& est) {
 }  // namespace
 
 template <class T>
-ErrorEstimate<T> estimate_period_error(const Complex& input_complex, const std::vector<T>& input_sq,
-                                       const std::vector<std::vector<std::int64_t>>& input_cochains,
-                                       const PeriodOptions& options, const PeriodResult<T>& result) {
+ErrorEstimate<T> estimate_period_error(const PeriodResult<T>& result) {
   ErrorEstimate<T> est;
   const int n = static_cast<int>(result.H.rows());
   if (n == 0) return est;
-  if (result.harmonic_forms.rows() == 0)
-    throw Error(ErrorCode::usage, "the error estimate needs the harmonic forms (PeriodOptions::keep_harmonic_forms)");
-  // The complex the forms live on: the flipped one with intrinsic Delaunay.
-  IntrinsicDelaunayResult<T> flipped;
-  const Complex* cx = &input_complex;
-  const std::vector<T>* sq = &input_sq;
-  const std::vector<std::vector<std::int64_t>>* cochains = &input_cochains;
-  if (options.intrinsic_delaunay) {
-    flipped = intrinsic_delaunay<T>(input_complex, input_sq, input_cochains);
-    cx = &flipped.complex;
-    sq = &flipped.sq_lengths;
-    cochains = &flipped.cochains;
-  }
-  const Complex& c = *cx;
-  const PmMatrix<T>& h = result.harmonic_forms;
-  if (h.rows() != c.num_edges() || h.cols() != n) throw Error(ErrorCode::usage, "harmonic forms of the wrong shape");
-  Geometry<T> geo = compute_geometry<T>(c, *sq);
-  const T u = unit_roundoff<T>();
-  std::vector<T> dw = weight_errors<T>(c, geo, u);
-  PmMatrix<T> eps;
-  std::vector<T> rnorm = residual_norms<T>(c, geo, dw, h, cochains_to_matrix<T>(*cochains, c.num_edges()), u, eps);
+  if (!result.gram_rounding)
+    throw Error(ErrorCode::usage, "the error estimate needs PeriodOptions::estimate_inputs");
+  if (result.gram_rounding->rounding.rows() != n)
+    throw Error(ErrorCode::usage, "the error estimate's inputs have the wrong shape");
   est.lambda2 = result.lambda_min;
-  PmMatrix<T> dH = gram_error<T>(c, geo, dw, h, eps, rnorm, u, est);
+  PmMatrix<T> dH = gram_error<T>(*result.gram_rounding, est);
   propagate_to_omega<T>(result, dH, est);
   est.omega_error = est.omega_first_order + est.omega_rounding;
   est.correct_digits = correct_digits_of<T>(est);
@@ -302,9 +277,10 @@ ErrorEstimate<T> estimate_period_error(const Complex& input_complex, const std::
 }
 
 #define PM_X(T)                                                                                   \
-  template ErrorEstimate<T> estimate_period_error<T>(                                             \
-      const Complex&, const std::vector<T>&, const std::vector<std::vector<std::int64_t>>&,       \
-      const PeriodOptions&, const PeriodResult<T>&);                                              \
+  template ErrorEstimate<T> estimate_period_error<T>(const PeriodResult<T>&);                    \
+  template GramRoundingInU gram_rounding_in_u<T>(const Complex&, const Geometry<T>&,                \
+                                                 const HarmonicForms<T>&,                           \
+                                                 const std::vector<std::vector<std::int64_t>>&);    \
   template Mpfr exact_mpfr<T>(const T&);                                                          \
   template PmMatrix<Mpfr> exact_mpfr_matrix<T>(const PmMatrix<T>&);                               \
   template T max_abs_entry<T>(const PmMatrix<T>&);

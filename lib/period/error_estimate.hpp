@@ -27,17 +27,22 @@ struct ErrorEstimate {
   bool exhaustive_sensitivity = true;  ///< all 2g(2g+1)/2 directions (else 8 fixed directions)
 };
 
-/// Computes the estimate. `result` must come from compute_period_matrices<T>(complex,
-/// sq_lengths, dual_cochains, options) with options.keep_harmonic_forms = true (else
-/// Error(usage)); with options.intrinsic_delaunay the flips are recomputed (deterministic) to
-/// recover the complex the forms live on. Cost: one pass over the edges plus, for the
-/// sensitivity, (2g)(2g+1) evaluations of the energy method at max(2·bits, 160) bits
-/// (2g ≤ 16; above that 16 evaluations along fixed directions, flagged as a sampled estimate).
+/// Computes the estimate from a result of compute_period_matrices<T> run with
+/// PeriodOptions::estimate_inputs (else Error(usage)): phases 1–3 were evaluated there, in double
+/// (gram_rounding_in_u); here ΔH is formed in T with λ₂ = result.lambda_min and propagated to Ω by
+/// (2g)(2g+1) evaluations of the energy method at max(2·bits, 160) bits (2g ≤ 16; above that 16
+/// evaluations along fixed directions, flagged as a sampled estimate). No pass over the mesh.
 /// The MPFR default precision is unchanged afterwards (MpfrPrecisionScope).
 template <class T>
-ErrorEstimate<T> estimate_period_error(const Complex& complex, const std::vector<T>& sq_lengths,
-                                       const std::vector<std::vector<std::int64_t>>& dual_cochains,
-                                       const PeriodOptions& options, const PeriodResult<T>& result);
+ErrorEstimate<T> estimate_period_error(const PeriodResult<T>& result);
+
+/// Phases 1–3 of the estimate (weight errors, residual norms, the rounding part of ΔH) on the complex
+/// the forms live on, evaluated in double in units of T's unit roundoff u (proofs/error-bounds.md
+/// §2, §2b): one pass over the faces and O(E·(2g)²) over the edges, no allocation per number.
+/// Needs hf.residual_in_u. Throws Error(usage) on size mismatch.
+template <class T>
+GramRoundingInU gram_rounding_in_u(const Complex& complex, const Geometry<T>& geometry, const HarmonicForms<T>& hf,
+                                   const std::vector<std::vector<std::int64_t>>& cochains);
 
 /// x converted exactly to Mpfr at the current precision (which must hold T's bits).
 template <class T>

@@ -10,7 +10,7 @@
 #include "forms/intrinsic_delaunay.hpp"
 #include "forms/star_wedge.hpp"
 #include "forms/wedge.hpp"
-#include "period/error_estimate.hpp"  // max_abs_entry
+#include "period/error_estimate.hpp"  // max_abs_entry, gram_rounding_in_u
 #include "solve/symmetric_eigen.hpp"
 #include "solve/scalar.hpp"
 
@@ -345,6 +345,11 @@ PeriodResult<T> compute_period_matrices(const Complex& complex, const std::vecto
   out.lambda_max = hf.lambda_max;
   out.condition_estimate = hf.condition_estimate;
   out.seconds_harmonic = seconds(t0);
+  if (options.estimate_inputs) {
+    t0 = clock::now();
+    out.gram_rounding = gram_rounding_in_u<T>(*work_complex, geometry, hf, *work_cochains);
+    out.seconds_estimate_inputs = seconds(t0);
+  }
 
   t0 = clock::now();
   out.H = energy_matrix<T>(geometry.weight, hf.forms);

@@ -10,6 +10,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,14 @@ struct PeriodOptions {
   bool intrinsic_delaunay = false;   ///< flip to the intrinsic Delaunay triangulation first
   bool keep_harmonic_forms = false;  ///< keep the E×2g harmonic forms (for --dump)
   bool check_cochains = true;        ///< verify closedness and the exact wedge 6W = 6J of the input
+  bool estimate_inputs = false;      ///< evaluate what estimate_period_error needs (PeriodResult::gram_rounding)
+};
+
+/// The mesh-dependent part of the a-posteriori error estimate (period/error_estimate.hpp,
+/// proofs/error-bounds.md §2, §2b), in double and in units of the working precision's unit roundoff u.
+struct GramRoundingInU {
+  Eigen::MatrixXd rounding;          ///< 2g×2g: rounding of the weights, of forming h and of forming H, / u
+  std::vector<double> residual_norm;  ///< [2g] ‖r_k‖₂ / u, the residual enlarged by its rounding bounds
 };
 
 template <class T>
@@ -125,6 +134,8 @@ struct PeriodResult {
   int negative_weights = 0;     ///< after flips when intrinsic_delaunay
   int negative_weights_input = 0;
   int flips = 0;
+  std::optional<GramRoundingInU> gram_rounding;  ///< with PeriodOptions::estimate_inputs
+  double seconds_estimate_inputs = 0;             ///< what gram_rounding cost
   double seconds_geometry = 0, seconds_harmonic = 0, seconds_periods = 0;
 
   const MethodResult<T>& method(const std::string& name) const;

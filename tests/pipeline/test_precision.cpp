@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "forms/geometry.hpp"
+#include "forms/harmonic.hpp"
 #include "generate/reference_surfaces.hpp"
 #include "period/period_matrix.hpp"
 #include "period/error_estimate.hpp"
@@ -269,14 +270,14 @@ TEST_CASE("verify: double on a torus of revolution agrees with 106 bits to >= 13
   Surface s = torus_of_revolution(2, 1, 16, 10);
   auto cochains = dual_cochains(s);
   PeriodOptions po;
-  po.keep_harmonic_forms = true;
+  po.estimate_inputs = true;
   PeriodResult<double> r = compute_period_matrices<double>(s.complex, squared_lengths<double>(s), cochains, po);
   Verification v = verify_periods<double>(s, nullptr, cochains, po, r);
   CHECK(v.bits >= 106);  // Boost rounds up to whole decimal digits
   REQUIRE(v.agreeing_digits.size() == 6);
   for (const auto& [name, d] : v.agreeing_digits) CHECK_MESSAGE(d >= 13, name);
   // The a-posteriori estimate at double does not claim more than the verification shows.
-  ErrorEstimate<double> e = estimate_period_error<double>(s.complex, squared_lengths<double>(s), cochains, po, r);
+  ErrorEstimate<double> e = estimate_period_error<double>(r);
   auto digits = [&](const std::string& key) {
     for (const auto& [name, d] : v.agreeing_digits)
       if (name == key) return std::min(d, 99.0);
@@ -293,10 +294,10 @@ TEST_CASE("error estimate: 128-bit digits claimed are confirmed by 256 bits") {
   Surface s = torus_of_revolution(2, 1, 12, 8);
   auto cochains = dual_cochains(s);
   PeriodOptions po;
-  po.keep_harmonic_forms = true;
+  po.estimate_inputs = true;
   set_mpfr_precision_bits(128);
   PeriodResult<Mpfr> r128 = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains, po);
-  ErrorEstimate<Mpfr> e = estimate_period_error<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains, po, r128);
+  ErrorEstimate<Mpfr> e = estimate_period_error<Mpfr>(r128);
   set_mpfr_precision_bits(256);
   PmMatrix<Mpfr> re128 = high(r128.method("energy").omega.re), im128 = high(r128.method("energy").omega.im);
   PeriodResult<Mpfr> r256 = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains);
@@ -305,6 +306,55 @@ TEST_CASE("error estimate: 128-bit digits claimed are confirmed by 256 bits") {
   MESSAGE("128 bits: estimated " << e.correct_digits << " digits; measured agreement with 256 bits: " << actual);
   CHECK(e.correct_digits <= actual + 1);
   CHECK(e.correct_digits >= 20);
+  set_mpfr_precision_bits(128);
+}
+
+TEST_CASE("error estimate: the rounding terms in units of u are the same at double and 256 bits") {
+  // The terms of proofs/error-bounds.md §2 divided by u depend on the weights, forms and potentials
+  // only (equal at both precisions to ~1e-15), except the second-order ones (below u): evaluated in
+  // double from a double run and from a 256-bit run, they must agree to ~1e-12.
+  Surface s = torus_of_revolution(2, 1, 12, 8);
+  auto cochains = dual_cochains(s);
+  PeriodOptions po;
+  po.estimate_inputs = true;
+  PeriodResult<double> rd = compute_period_matrices<double>(s.complex, squared_lengths<double>(s), cochains, po);
+  set_mpfr_precision_bits(256);
+  PeriodResult<Mpfr> rm = compute_period_matrices<Mpfr>(s.complex, squared_lengths<Mpfr>(s), cochains, po);
+  REQUIRE(rd.gram_rounding);
+  REQUIRE(rm.gram_rounding);
+  const Eigen::MatrixXd& a = rd.gram_rounding->rounding;
+  const Eigen::MatrixXd& b = rm.gram_rounding->rounding;
+  REQUIRE(a.rows() == 2);
+  CHECK(a.minCoeff() > 0);
+  CHECK((a - b).cwiseAbs().maxCoeff() <= 1e-12 * b.cwiseAbs().maxCoeff());
+  // Back in T: the rounding term is that matrix times u = 2^-256.
+  ErrorEstimate<Mpfr> e = estimate_period_error<Mpfr>(rm);
+  Mpfr expected = Mpfr(b.maxCoeff()) * unit_roundoff<Mpfr>();
+  CHECK(abs_s(Mpfr(e.rounding_term - expected)) <= expected * 1e-15);
+  set_mpfr_precision_bits(128);
+}
+
+TEST_CASE("harmonic stage: residual_in_u is the divergence of the forms scaled by 2^bits") {
+  Surface s = torus_of_revolution(2, 1, 10, 7);
+  auto cochains = dual_cochains(s);
+  set_mpfr_precision_bits(200);
+  Geometry<Mpfr> geo = compute_geometry<Mpfr>(s.complex, squared_lengths<Mpfr>(s));
+  HarmonicForms<Mpfr> hf = harmonic_projection<Mpfr>(s.complex, geo, cochains);
+  DenseMatrixT<Mpfr> div = weighted_divergence<Mpfr>(s.complex, geo.weight, hf.forms);
+  REQUIRE(hf.residual_in_u.rows() == div.rows());
+  REQUIRE(hf.residual_in_u.cols() == div.cols());
+  double worst = 0, largest = 0;
+  for (Eigen::Index v = 0; v < div.rows(); ++v)
+    for (Eigen::Index k = 0; k < div.cols(); ++k) {
+      // |div| · 2^200 in MPFR (exact), then compared with the stored double.
+      Mpfr scaled = abs_s(Mpfr(div(v, k))) / unit_roundoff<Mpfr>();
+      const double d = scaled.convert_to<double>();
+      worst = std::max(worst, std::abs(hf.residual_in_u(v, k) - d) / std::max(d, 1e-300));
+      largest = std::max(largest, d);
+      CHECK(hf.residual_in_u(v, k) >= d * (1 - 1e-15));  // rounded up
+    }
+  CHECK(worst <= 1e-15);
+  CHECK(largest > 0);  // the residual is not zero (it is rounding), so the comparison means something
   set_mpfr_precision_bits(128);
 }
 
