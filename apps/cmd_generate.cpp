@@ -78,7 +78,7 @@ int cmd_generate(int argc, char** argv) {
   } else {
     throw Error(ErrorCode::usage,
                 "unknown surface kind (flat-torus, one-vertex-torus, torus, genus, default, annulus, disk-holes, "
-                "octagon, hyperelliptic)",
+                "octagon, hyperelliptic, cyclic)",
                 kind);
   }
   write_surface(s, a.get("-o"));

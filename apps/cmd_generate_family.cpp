@@ -1,4 +1,6 @@
-// periodmatrix generate: hyperelliptic covers on the sphere by face count, and nested families.
+// periodmatrix generate: hyperelliptic and cyclic covers on the sphere by face count, and nested
+// families.
+#include <cmath>
 #include <complex>
 #include <filesystem>
 #include <iostream>
@@ -40,6 +42,23 @@ std::vector<SpherePoint> parse_branch(const std::string& text) {
   return out;
 }
 
+/// --exponents "a1,a2,...": integers (empty: the default, every exponent 1).
+std::vector<int> parse_exponents(const CmdArgs& a) {
+  std::vector<int> out;
+  if (!a.has("--exponents")) return out;
+  std::stringstream ss(a.get("--exponents"));
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    std::optional<double> v = parse_number(tok);
+    if (!v || *v != std::floor(*v) || std::fabs(*v) > 1e6)
+      throw Error(ErrorCode::usage, "--exponents needs comma-separated integers", tok);
+    out.push_back(int(*v));
+    if (out.size() > 200) throw Error(ErrorCode::usage, "too many exponents", "--exponents");
+  }
+  if (out.empty()) throw Error(ErrorCode::usage, "--exponents needs comma-separated integers", a.get("--exponents"));
+  return out;
+}
+
 void write_one(const Surface& s, const std::string& path) {
   if (s.embedded()) write_off(path, s);
   else write_pmi(path, s);
@@ -56,12 +75,14 @@ bool is_generate_family(int argc, char** argv) {
     std::string s = argv[i];
     if (s == "--levels") return true;
     if (s == "--faces" && kind == "hyperelliptic") return true;
+    if (kind == "cyclic") return true;
   }
   return false;
 }
 
 int cmd_generate_family(int argc, char** argv) {
-  CmdArgs a = parse_cmd_args(argc, argv, {}, {"-o", "--branch", "--faces", "--levels", "--R", "--r", "--n", "--m", "--invert"});
+  CmdArgs a = parse_cmd_args(argc, argv, {}, {"-o", "--branch", "--faces", "--levels", "--R", "--r", "--n", "--m", "--invert", "--sheets",
+                                             "--exponents"});
   if (a.positional.size() != 1 || !a.has("-o")) throw Error(ErrorCode::usage, "generate KIND ... -o FILE|DIR");
   const std::string kind = a.positional[0], out = a.get("-o");
   const long long levels = a.integer("--levels", 1);
@@ -74,6 +95,16 @@ int cmd_generate_family(int argc, char** argv) {
     BranchedCoverPlan plan = plan_branched_cover(branch_point_count(b), a.integer("--faces", 0), int(levels - 1));
     for (int k = 0; k < levels; ++k) {
       family.push_back(hyperelliptic_sphere_cover(b, plan.coarse_vertices, k));
+      names.push_back("level" + std::to_string(k) + ".pmi");
+    }
+  } else if (kind == "cyclic") {
+    if (!a.has("--faces")) throw Error(ErrorCode::usage, "generate cyclic needs --faces N (the finest level)");
+    if (!a.has("--sheets")) throw Error(ErrorCode::usage, "generate cyclic needs --sheets N (y^N = ...)");
+    CyclicCurve curve = cyclic_curve(parse_branch(a.get("--branch")), parse_exponents(a), a.small_integer("--sheets", 2));
+    BranchedCoverPlan plan =
+        plan_branched_cover((int)curve.points.size(), a.integer("--faces", 0), int(levels - 1), curve.sheets);
+    for (int k = 0; k < levels; ++k) {
+      family.push_back(cyclic_sphere_cover(curve, plan.coarse_vertices, k));
       names.push_back("level" + std::to_string(k) + ".pmi");
     }
   } else if (kind == "torus") {
@@ -92,10 +123,10 @@ int cmd_generate_family(int argc, char** argv) {
       names.push_back("level" + std::to_string(k) + "_" + std::to_string(nk) + "x" + std::to_string(mk) + ".off");
     }
   } else {
-    throw Error(ErrorCode::usage, "--levels is available for torus and hyperelliptic", kind);
+    throw Error(ErrorCode::usage, "--levels is available for torus, hyperelliptic and cyclic", kind);
   }
   auto has_ext = [&](const char* e) { return out.size() > 4 && out.compare(out.size() - 4, 4, e) == 0; };
-  if (levels == 1 && (kind == "hyperelliptic" || has_ext(".off") || has_ext(".pmi"))) {
+  if (levels == 1 && (kind == "hyperelliptic" || kind == "cyclic" || has_ext(".off") || has_ext(".pmi"))) {
     write_one(family[0], out);
     return 0;
   }

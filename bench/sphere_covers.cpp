@@ -1,9 +1,11 @@
-// Hyperelliptic covers on the sphere (pm::hyperelliptic_sphere_cover): convergence of the
+// Cyclic covers on the sphere (pm::cyclic_sphere_cover; hyperelliptic: n = 2): convergence of the
 // discrete period matrix (energy method, double) to the Sage references, over nested
 // subdivision levels of one coarse mesh, with observed orders in h ~ F^(-1/2). Prints Markdown
-// rows for bench/RESULTS.md ("Reference values: branched covers and extrapolation").
+// rows for bench/RESULTS.md ("Reference values: branched covers and extrapolation", "Cyclic
+// covers: the genus-3 quartics").
 // Usage: bench_sphere_covers REFERENCE_JSON CURVE COARSE KMIN KMAX
-//   CURVE: x6m1 | bolza | x4m1 | x3m1 | clustered
+//   CURVE: x6m1 | bolza | x4m1 | x3m1 | legendre2 (y^2) | fermat (y^4 = 1 - x^4) |
+//          klein (y^7 = x (x - 1)^2)
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -30,6 +32,8 @@ int main(int argc, char** argv) {
   int coarse = std::atoi(argv[3]), kmin = std::atoi(argv[4]), kmax = std::atoi(argv[5]);
   using C = std::complex<double>;
   std::vector<SpherePoint> b;
+  std::vector<int> exponents;
+  int sheets = 2;
   std::string ref;
   const double pi = 3.14159265358979323846;
   if (curve == "x6m1") {
@@ -47,6 +51,15 @@ int main(int argc, char** argv) {
   } else if (curve == "legendre2") {
     for (C x : {C(0, 0), C(1, 0), C(2, 0)}) b.push_back({x});
     ref = "g1_legendre_2";
+  } else if (curve == "fermat") {
+    for (C x : {C(1, 0), C(0, 1), C(-1, 0), C(0, -1)}) b.push_back({x});
+    sheets = 4;
+    ref = "g3_fermat_quartic";
+  } else if (curve == "klein") {
+    for (C x : {C(0, 0), C(1, 0)}) b.push_back({x});
+    exponents = {1, 2};
+    sheets = 7;
+    ref = "g3_klein_quartic";
   } else {
     std::fprintf(stderr, "unknown curve\n");
     return 2;
@@ -59,7 +72,7 @@ int main(int argc, char** argv) {
   long prevF = 0;
   for (int K = kmin; K <= kmax; ++K) {
     auto t0 = std::chrono::steady_clock::now();
-    Surface s = hyperelliptic_sphere_cover(b, coarse, K);
+    Surface s = cyclic_sphere_cover(cyclic_curve(b, exponents, sheets), coarse, K);
     std::vector<double> l = s.squared_lengths_double();
     for (double& x : l) x = std::sqrt(x);
     SymplecticBasis basis = compute_symplectic_basis(s.complex, l);

@@ -1,5 +1,6 @@
-// Double covers of closed Δ-complexes along slit edges. Proofs: proofs/reference-surfaces.md,
-// "Hyperelliptic covers" (the cover) and "Hyperelliptic covers on the sphere".
+// Cyclic covers of closed Δ-complexes by shifts across edges. Proofs: proofs/reference-surfaces.md,
+// "Hyperelliptic covers" (the double cover), "Hyperelliptic covers on the sphere" and "Cyclic
+// covers of the sphere".
 #include "generate/double_cover.hpp"
 
 #include <algorithm>
@@ -10,21 +11,24 @@
 
 namespace pm::generate_detail {
 
-Surface double_cover(const Complex& base, const std::vector<char>& slit, const std::vector<double>& base_sq_length) {
+Surface cyclic_cover(const Complex& base, const std::vector<int>& shift, int sheets, const std::vector<double>& base_sq_length) {
   const int F = base.num_faces();
-  if ((int)slit.size() != base.num_edges() || (int)base_sq_length.size() != base.num_edges())
-    throw Error(ErrorCode::internal, "double_cover: one slit flag and one length per base edge");
-  // Cover: sheet s face f is face s F + f. Twins cross sheets at slit edges.
+  if (sheets < 2 || sheets > 64) throw Error(ErrorCode::internal, "cyclic_cover: 2..64 sheets");
+  if ((int)shift.size() != 3 * F || (int)base_sq_length.size() != base.num_edges())
+    throw Error(ErrorCode::internal, "cyclic_cover: one shift per base half-edge and one length per base edge");
+  if ((long long)sheets * 3 * F > 2147483647LL) throw Error(ErrorCode::internal, "cyclic_cover: too many half-edges");
+  auto mod = [&](long long x) { return int(((x % sheets) + sheets) % sheets); };
+  // Cover: sheet s face f is face s F + f; half-edge h of sheet s is s 3F + h.
   Complex c;
-  const int H = 6 * F;
+  const int H = sheets * 3 * F;
   c.he_twin.resize(H);
-  for (int s = 0; s < 2; ++s)
-    for (int h = 0; h < 3 * F; ++h) {
-      int t = base.he_twin[h];
-      if (t < 0) throw Error(ErrorCode::internal, "double_cover: base is not closed");
-      int sheet = slit[base.he_edge[h]] ? 1 - s : s;
-      c.he_twin[s * 3 * F + h] = sheet * 3 * F + t;
-    }
+  for (int h = 0; h < 3 * F; ++h) {
+    int t = base.he_twin[h];
+    if (t < 0) throw Error(ErrorCode::internal, "cyclic_cover: base is not closed");
+    if (mod((long long)shift[h] + shift[t]) != 0) throw Error(ErrorCode::internal, "cyclic_cover: shift[twin] != -shift");
+  }
+  for (int s = 0; s < sheets; ++s)
+    for (int h = 0; h < 3 * F; ++h) c.he_twin[s * 3 * F + h] = mod((long long)s + shift[h]) * 3 * F + base.he_twin[h];
   // Vertices: corners (tails) identified across twins, tail(H) ~ tail(next(twin H)).
   UnionFind corners(H);
   auto find = [&](int x) { return corners.find(x); };
@@ -54,6 +58,13 @@ Surface double_cover(const Complex& base, const std::vector<char>& slit, const s
   out.input_face.resize(out.complex.num_faces());
   std::iota(out.input_face.begin(), out.input_face.end(), 0);
   return out;
+}
+
+Surface double_cover(const Complex& base, const std::vector<char>& slit, const std::vector<double>& base_sq_length) {
+  if ((int)slit.size() != base.num_edges()) throw Error(ErrorCode::internal, "double_cover: one slit flag per base edge");
+  std::vector<int> shift(3 * base.num_faces());
+  for (int h = 0; h < (int)shift.size(); ++h) shift[h] = slit[base.he_edge[h]] ? 1 : 0;
+  return cyclic_cover(base, shift, 2, base_sq_length);
 }
 
 }  // namespace pm::generate_detail

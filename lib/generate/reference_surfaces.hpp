@@ -165,24 +165,63 @@ struct SpherePoint {
   bool infinite = false;
 };
 
-/// The resolution of hyperelliptic_sphere_cover: coarse spherical triangulation with
-/// `coarse_vertices` vertices (branch points included), subdivided `subdivisions` times; the cover
-/// has faces = 2 (2 coarse_vertices - 4) 4^subdivisions faces.
+/// The resolution of cyclic_sphere_cover: coarse spherical triangulation with `coarse_vertices`
+/// vertices (branch points included), subdivided `subdivisions` times; the n-sheeted cover has
+/// faces = n (2 coarse_vertices - 4) 4^subdivisions faces.
 struct BranchedCoverPlan {
   int coarse_vertices = 0;
   int subdivisions = 0;
   long long faces = 0;
 };
 
-/// The plan with `subdivisions` levels whose face count is nearest to target_faces: coarse
-/// vertices round((target / (2 4^K) + 4) / 2), at least max(24, 3 #branch + 12) (so within 1% of
-/// any target >= 2 (2 that - 4) 4^K; Error(usage) below that, above 2^31 faces or 600000 coarse
-/// vertices). #branch counts infinity.
-BranchedCoverPlan plan_branched_cover(int branch_points, long long target_faces, int subdivisions = 0);
+/// The plan with `subdivisions` levels whose face count is nearest to target_faces for a cover
+/// with `sheets` sheets: coarse vertices round((target / (n 4^K) + 4) / 2), at least
+/// max(24, 3 #branch + 12) (so within 1% of any target >= n (2 that - 4) 4^K; Error(usage) below
+/// that, above 2^31 faces or 600000 coarse vertices). #branch counts infinity. Faces
+/// n (2 coarse_vertices - 4) 4^K.
+BranchedCoverPlan plan_branched_cover(int branch_points, long long target_faces, int subdivisions = 0, int sheets = 2);
+
+/// The cyclic curve y^n = prod_k (x - e_k)^{a_k} over the finite branch points e_k, completed:
+/// `points` lists every branch point (infinity included: a_inf = -sum a_k mod n, a branch point
+/// iff a_inf != 0; appended when not listed), `exponents[k]` in [1, n - 1] is the exponent of
+/// points[k] (a_inf for infinity).
+struct CyclicCurve {
+  int sheets = 2;
+  std::vector<SpherePoint> points;
+  std::vector<int> exponents;
+};
+
+/// Checks and completes a cyclic curve. `exponents` has one integer per listed point, or one per
+/// finite point (infinity's derived), or is empty (all 1); they are reduced mod n. Error(usage),
+/// naming the offending point: 2 <= sheets <= 64; gcd(a_k, n) = 1 for every branch point
+/// (infinity included, so every branch point is fully ramified); infinity listed at most once,
+/// and listed only when a_inf != 0; when infinity's exponent is given it must be -sum a_k mod n;
+/// points finite numbers and distinct; at least 3 branch points in total, at most 200, and genus
+/// (n - 1)(B - 2) / 2 >= 1.
+CyclicCurve cyclic_curve(const std::vector<SpherePoint>& points, const std::vector<int>& exponents, int sheets);
 
 /// The number of branch points of hyperelliptic_sphere_cover's curve: infinity counted, added
-/// when the finite points are odd in number and it is not listed.
+/// when the finite points are odd in number and it is not listed (cyclic_curve(points, {}, 2)).
 int branch_point_count(const std::vector<SpherePoint>& branch_points);
+
+/// The cyclic curve y^n = prod (x - e_k)^{a_k} (cyclic_curve) as a closed intrinsic surface with
+/// a smooth metric conformal to the curve, n (2 coarse_vertices - 4) 4^subdivisions faces, genus
+/// (n - 1)(B - 2) / 2 (Riemann–Hurwitz). The construction of hyperelliptic_sphere_cover with:
+/// * n sheets; the sheet shifts by c_k = a_0 + ... + a_k across the coarse shortest edge path
+///   from P_k to P_{k+1} (k = 0..B-2; summed mod n where paths share edges), so the monodromy
+///   around P_k is a_k;
+/// * the metric g = ds_S^2 / prod_k |V - P_k|^{2(n-1)/n}, smooth on the cover in the charts
+///   zeta = z^{1/n} at the branch points;
+/// * for n >= 3, the coarse triangles at a branch point are subdivided uniformly in zeta (their
+///   points at chart radius t^n |z_c|: the mesh is zeta-uniform there, with no coarse cells in
+///   zeta), which requires that no coarse edge joins two branch points (Error(usage): more faces).
+///   For n = 2 the subdivision is the central projection of hyperelliptic_sphere_cover, so that
+///   n = 2, a = 1 reproduces it bit for bit.
+/// Derivation: proofs/reference-surfaces.md, "Cyclic covers of the sphere".
+Surface cyclic_sphere_cover(const CyclicCurve& curve, int coarse_vertices, int subdivisions);
+
+/// cyclic_sphere_cover at plan_branched_cover(#points, target_faces, 0, n).
+Surface cyclic_sphere_cover(const CyclicCurve& curve, long long target_faces);
 
 /// The hyperelliptic curve y^2 = prod (x - e_k) over the finite e_k (infinity is a branch point
 /// when listed, and must be listed exactly when the number of finite points is odd; an odd count
@@ -200,6 +239,7 @@ int branch_point_count(const std::vector<SpherePoint>& branch_points);
 ///   on the sphere elsewhere, blended by a smooth partition of unity.
 /// Derivation: proofs/reference-surfaces.md, "Hyperelliptic covers on the sphere". At least 3
 /// branch points in total (4 after adding infinity), at most 200, distinct (Error(usage)).
+/// It is cyclic_sphere_cover(cyclic_curve(branch_points, {}, 2), ...).
 Surface hyperelliptic_sphere_cover(const std::vector<SpherePoint>& branch_points, int coarse_vertices,
                                    int subdivisions);
 
