@@ -1,9 +1,12 @@
 #include "forms/geometry.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <string>
+#include <type_traits>
 
 #include "core/error.hpp"
+#include "solve/threads.hpp"
 
 namespace pm {
 
@@ -13,6 +16,98 @@ template <class T>
 T sixteen_area_squared(const T& a, const T& b, const T& c) {
   return 2 * (a * b + b * c + c * a) - (a * a + b * b + c * c);
 }
+/// Faces (or edges) in at most this many fixed blocks for the raw-MPFR kernels below; every result
+/// is computed by one thread from its own inputs, so the bits do not depend on the thread count.
+constexpr int kBlocks = 64;
+
+int block_begin(int n, int blocks, int b) { return static_cast<int>(static_cast<long long>(n) * b / blocks); }
+
+[[noreturn]] void throw_degenerate(const Complex& complex, const std::vector<Mpfr>& sq, int f) {
+  throw Error(ErrorCode::degenerate_face,
+              "zero area or violated triangle inequality (squared lengths " +
+                  to_decimal(sq[complex.he_edge[3 * f]], 6) + ", " + to_decimal(sq[complex.he_edge[3 * f + 1]], 6) +
+                  ", " + to_decimal(sq[complex.he_edge[3 * f + 2]], 6) + ")",
+              ErrorElement::face(f));
+}
+
+/// compute_geometry for Mpfr in raw MPFR: the same operations in the same order as the generic code
+/// (Kahan's Heron formula, cot = (b + c − a)/(4A), w_e = Σ cot/2 in half-edge order), hence the same
+/// bits, with per-thread scratch numbers instead of a Boost temporary per operation; faces in
+/// parallel, the weight sums sequential.
+Geometry<Mpfr> compute_geometry_mpfr(const Complex& complex, const std::vector<Mpfr>& sq) {
+  const int F = complex.num_faces(), E = complex.num_edges();
+  const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
+  Geometry<Mpfr> g;
+  g.sq_length = sq;
+  g.area.resize(F);
+  g.cot.resize(3 * static_cast<size_t>(F));
+  g.weight.assign(E, Mpfr(0));
+  const int blocks = std::max(1, std::min(kBlocks, F));
+  std::vector<int> first_bad(blocks, std::numeric_limits<int>::max());
+  parallel_for(blocks, resolved_threads(SolverOptions{}), [&](int b) {
+    mpfr_t side[3], f1, f2, f3, f4, t;
+    for (auto& x : side) mpfr_init2(x, prec);
+    for (mpfr_ptr x : {f1, f2, f3, f4, t}) mpfr_init2(x, prec);
+    for (int f = block_begin(F, blocks, b), end = block_begin(F, blocks, b + 1); f < end; ++f) {
+      mpfr_srcptr l[3];
+      for (int i = 0; i < 3; ++i) {
+        l[i] = sq[complex.he_edge[3 * f + i]].backend().data();
+        mpfr_sqrt(side[i], l[i], MPFR_RNDN);
+      }
+      mpfr_ptr s3[3] = {side[0], side[1], side[2]};  // sorted a >= b >= c (ties: equal values)
+      std::sort(s3, s3 + 3, [](mpfr_ptr x, mpfr_ptr y) { return mpfr_greater_p(x, y) != 0; });
+      mpfr_ptr a = s3[0], bb = s3[1], c = s3[2];
+      mpfr_add(t, bb, c, MPFR_RNDN);
+      mpfr_add(f1, a, t, MPFR_RNDN);  // a + (b + c)
+      mpfr_sub(t, a, bb, MPFR_RNDN);
+      mpfr_sub(f2, c, t, MPFR_RNDN);  // c − (a − b)
+      mpfr_add(f3, c, t, MPFR_RNDN);  // c + (a − b)
+      mpfr_sub(t, bb, c, MPFR_RNDN);
+      mpfr_add(f4, a, t, MPFR_RNDN);  // a + (b − c)
+      if (!(mpfr_sgn(f2) > 0) || !(mpfr_sgn(f4) > 0) || mpfr_nan_p(f2) || mpfr_nan_p(f4)) {
+        first_bad[b] = f;
+        break;
+      }
+      mpfr_mul(t, f1, f2, MPFR_RNDN);
+      mpfr_mul(t, t, f3, MPFR_RNDN);
+      mpfr_mul(t, t, f4, MPFR_RNDN);
+      if (!(mpfr_sgn(t) > 0) || mpfr_nan_p(t)) {
+        first_bad[b] = f;
+        break;
+      }
+      mpfr_ptr A = g.area[f].backend().data();
+      mpfr_sqrt(A, t, MPFR_RNDN);
+      mpfr_div_2ui(A, A, 2, MPFR_RNDN);  // sqrt(p)/4, exact
+      if (!(mpfr_sgn(A) > 0)) {
+        first_bad[b] = f;
+        break;
+      }
+      mpfr_mul_2ui(f1, A, 2, MPFR_RNDN);  // 4A, exact
+      for (int i = 0; i < 3; ++i) {
+        // cot at the corner opposite half-edge 3f+i: (l_{i+1} + l_{i+2} − l_i) / 4A
+        mpfr_add(t, l[(i + 1) % 3], l[(i + 2) % 3], MPFR_RNDN);
+        mpfr_sub(t, t, l[i], MPFR_RNDN);
+        mpfr_div(g.cot[3 * f + i].backend().data(), t, f1, MPFR_RNDN);
+      }
+    }
+    for (auto& x : side) mpfr_clear(x);
+    for (mpfr_ptr x : {f1, f2, f3, f4, t}) mpfr_clear(x);
+  });
+  const int bad = *std::min_element(first_bad.begin(), first_bad.end());
+  if (bad != std::numeric_limits<int>::max()) throw_degenerate(complex, sq, bad);
+  mpfr_t t;
+  mpfr_init2(t, prec);
+  for (int h = 0; h < 3 * F; ++h) {
+    mpfr_div_2ui(t, g.cot[h].backend().data(), 1, MPFR_RNDN);
+    mpfr_ptr w = g.weight[complex.he_edge[h]].backend().data();
+    mpfr_add(w, w, t, MPFR_RNDN);
+  }
+  mpfr_clear(t);
+  for (int e = 0; e < E; ++e)
+    if (mpfr_sgn(g.weight[e].backend().data()) < 0) ++g.negative_weights;
+  return g;
+}
+
 }  // namespace
 
 template <class T>
@@ -40,6 +135,7 @@ Geometry<T> compute_geometry(const Complex& complex, const std::vector<T>& sq_le
   if (static_cast<int>(sq_lengths.size()) != E)
     throw Error(ErrorCode::usage, "compute_geometry: need one squared length per edge",
                 std::to_string(sq_lengths.size()) + " lengths for " + std::to_string(E) + " edges");
+  if constexpr (std::is_same_v<T, Mpfr>) return compute_geometry_mpfr(complex, sq_lengths);
   Geometry<T> g;
   g.sq_length = sq_lengths;
   g.area.resize(F);
@@ -80,6 +176,32 @@ std::vector<T> squared_lengths(const Surface& surface) {
   const Complex& c = surface.complex;
   const int E = c.num_edges();
   std::vector<T> out(E);
+  if constexpr (std::is_same_v<T, Mpfr>) {
+    if (surface.embedded()) {
+      // Raw MPFR, edges in parallel: d = q_k − p_k (both converted as T(x)), s = Σ d² in k order.
+      const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
+      const int blocks = std::max(1, std::min(kBlocks, E));
+      parallel_for(blocks, resolved_threads(SolverOptions{}), [&](int b) {
+        mpfr_t p, q, d;
+        for (mpfr_ptr x : {p, q, d}) mpfr_init2(x, prec);
+        for (int e = block_begin(E, blocks, b), end = block_begin(E, blocks, b + 1); e < end; ++e) {
+          const auto& P = surface.positions[c.edge_tail(e)];
+          const auto& Q = surface.positions[c.edge_head(e)];
+          mpfr_ptr s = out[e].backend().data();
+          mpfr_set_zero(s, 1);
+          for (int k = 0; k < 3; ++k) {
+            mpfr_set_d(p, P[k], MPFR_RNDN);
+            mpfr_set_d(q, Q[k], MPFR_RNDN);
+            mpfr_sub(d, q, p, MPFR_RNDN);
+            mpfr_mul(d, d, d, MPFR_RNDN);
+            mpfr_add(s, s, d, MPFR_RNDN);
+          }
+        }
+        for (mpfr_ptr x : {p, q, d}) mpfr_clear(x);
+      });
+      return out;
+    }
+  }
   if (surface.embedded()) {
     for (int e = 0; e < E; ++e) {
       const auto& p = surface.positions[c.edge_tail(e)];

@@ -170,12 +170,11 @@ double largest_ritz_value(const std::function<void(const VecD&, VecD&)>& apply, 
 }  // namespace
 
 template <class T>
-static void estimate_condition(const WeightedLaplacian<T>& L, SpdSolver<T>& solver,
+static void estimate_condition(const WeightedLaplacian<double>& L, SpdSolver<T>& solver,
                                const HarmonicOptions& options, HarmonicForms<T>& out) {
   const int n = L.num_vertices;
   if (n < 2) return;
-  std::vector<double> w(L.weights.size());
-  for (std::size_t e = 0; e < w.size(); ++e) w[e] = to_double(L.weights[e]);
+  const std::vector<double>& w = L.weights;
   auto apply_L = [&](const VecD& x, VecD& y) {
     y.setZero(n);
     for (std::size_t e = 0; e < L.edges.size(); ++e) {
@@ -220,41 +219,95 @@ static void estimate_condition(const WeightedLaplacian<T>& L, SpdSolver<T>& solv
   out.condition_estimate = lmin > 0 ? lmax / lmin : 0;
 }
 
+namespace {
+
+/// The right-hand sides −δ0ᵀWω_k (V×K) straight from the integer cochains, in raw MPFR, columns in
+/// parallel: the same bits as −weighted_divergence(cochains_to_matrix(ω)) (each product w_e ω_e is
+/// correctly rounded either way, and RNDN commutes with negation), without the E×K matrix.
+DenseMatrixT<Mpfr> negative_divergence_of_cochains(const Complex& complex, const std::vector<Mpfr>& weights,
+                                                   const std::vector<std::vector<std::int64_t>>& cochains) {
+  const int K = static_cast<int>(cochains.size());
+  DenseMatrixT<Mpfr> d = DenseMatrixT<Mpfr>::Zero(complex.num_vertices, K);
+  const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
+  parallel_for(K, harmonic_threads(), [&](int k) {
+    mpfr_t t;
+    mpfr_init2(t, prec);
+    for (int e = 0; e < complex.num_edges(); ++e) {
+      const int u = complex.edge_tail(e), v = complex.edge_head(e);
+      if (u == v) continue;
+      mpfr_mul_si(t, weights[e].backend().data(), static_cast<long>(cochains[k][e]), MPFR_RNDN);
+      mpfr_sub(d(v, k).backend().data(), d(v, k).backend().data(), t, MPFR_RNDN);
+      mpfr_add(d(u, k).backend().data(), d(u, k).backend().data(), t, MPFR_RNDN);
+    }
+    mpfr_clear(t);
+  });
+  return d;
+}
+
+}  // namespace
+
 template <class T>
 HarmonicForms<T> harmonic_projection(const Complex& complex, const Geometry<T>& geometry,
                                      const std::vector<std::vector<std::int64_t>>& cochains,
                                      const HarmonicOptions& options) {
   const int E = complex.num_edges(), V = complex.num_vertices;
   HarmonicForms<T> out;
-  DenseMatrixT<T> omega = cochains_to_matrix<T>(cochains, E);
   HarmonicThreadScope thread_scope(resolved_threads(options.solver));
-  const Eigen::Index K = omega.cols();
+  const Eigen::Index K = static_cast<Eigen::Index>(cochains.size());
+  for (Eigen::Index k = 0; k < K; ++k)
+    if (static_cast<int>(cochains[k].size()) != E)
+      throw Error(ErrorCode::usage, "cochain has the wrong number of edges", "cochain " + std::to_string(k));
   out.residual.assign(K, T(0));
   out.residual_in_u = Eigen::MatrixXd::Zero(V, K);
   if (K == 0 || V == 0) {
-    out.forms = omega;
+    out.forms = cochains_to_matrix<T>(cochains, E);
     out.potentials = DenseMatrixT<T>::Zero(V, K);
     return out;
   }
-  WeightedLaplacian<T> L = make_laplacian(complex, geometry, 0);
   auto stage = [&](const char* name, Clock::time_point t0) {
     const double s = seconds_since(t0);
     if (options.progress) options.progress(name, s);
     return s;
   };
+  // Memory order (the MPFR data are the bulk at millions of faces): the T weights of L live only
+  // until the factorization (the solver keeps its own copy; the condition estimate needs doubles),
+  // the right-hand sides only until the solve, and the E×K forms are built after the solver is gone.
+  WeightedLaplacian<double> Ld;
   auto t0 = Clock::now();
   auto solver = make_spd_solver<T>(options.solver, V);
-  solver->factor(L);
+  {
+    WeightedLaplacian<T> L = make_laplacian(complex, geometry, 0);
+    solver->factor(L);
+    Ld.num_vertices = L.num_vertices;
+    Ld.pinned = L.pinned;
+    Ld.weights.resize(L.weights.size());
+    for (std::size_t e = 0; e < L.weights.size(); ++e) Ld.weights[e] = to_double(L.weights[e]);
+    Ld.edges = std::move(L.edges);
+  }
   stage("factor", t0);
   t0 = Clock::now();
-  DenseMatrixT<T> rhs = -weighted_divergence<T>(complex, geometry.weight, omega);
-  out.potentials = solver->solve(rhs);
+  {
+    DenseMatrixT<T> rhs;
+    if constexpr (is_mpfr<T>)
+      rhs = negative_divergence_of_cochains(complex, geometry.weight, cochains);
+    else
+      rhs = -weighted_divergence<T>(complex, geometry.weight, cochains_to_matrix<T>(cochains, E));
+    out.potentials = solver->solve(rhs);
+  }
   stage("solves", t0);
-  out.forms = std::move(omega);
+  out.solve = solver->report();  // before the condition estimate's extra solves
+  if (options.estimate_condition) {
+    t0 = Clock::now();
+    estimate_condition(Ld, *solver, options, out);
+    out.condition_seconds = stage("condition", t0);
+  }
+  solver.reset();
+  Ld = WeightedLaplacian<double>{};
   if constexpr (is_mpfr<T>) {
     // h_k = ω_k + δ0 f_k and its harmonicity residual, column by column in raw MPFR (compact
     // per-column scratch instead of V×K matrices of Boost numbers).
     const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
+    out.forms.resize(E, K);
     parallel_for(static_cast<int>(K), harmonic_threads(), [&](int k) {
       mpfr_t t;
       mpfr_init2(t, prec);
@@ -262,7 +315,7 @@ HarmonicForms<T> harmonic_projection(const Complex& complex, const Geometry<T>& 
         const int u = complex.edge_tail(e), v = complex.edge_head(e);
         mpfr_ptr h = out.forms(e, k).backend().data();
         mpfr_sub(t, out.potentials(v, k).backend().data(), out.potentials(u, k).backend().data(), MPFR_RNDN);
-        mpfr_add(h, h, t, MPFR_RNDN);
+        mpfr_add_si(h, t, static_cast<long>(cochains[k][e]), MPFR_RNDN);  // = fl(ω + t), ω exact
       }
       CompactMpfrArray div(V, prec), scale(V, prec);
       for (int e = 0; e < E; ++e) {
@@ -293,6 +346,7 @@ HarmonicForms<T> harmonic_projection(const Complex& complex, const Geometry<T>& 
     for (Eigen::Index k = 0; k < K; ++k)
       if (out.residual[k] > out.max_residual) out.max_residual = out.residual[k];
   } else {
+    out.forms = cochains_to_matrix<T>(cochains, E);
     for (int e = 0; e < E; ++e) {
       int u = complex.edge_tail(e), v = complex.edge_head(e);
       for (Eigen::Index k = 0; k < K; ++k)
@@ -322,12 +376,6 @@ HarmonicForms<T> harmonic_projection(const Complex& complex, const Geometry<T>& 
       out.residual[k] = den > 0 ? num / den : num;
       if (out.residual[k] > out.max_residual) out.max_residual = out.residual[k];
     }
-  }
-  out.solve = solver->report();  // before the condition estimate's extra solves
-  if (options.estimate_condition) {
-    t0 = Clock::now();
-    estimate_condition(L, *solver, options, out);
-    out.condition_seconds = stage("condition", t0);
   }
   return out;
 }

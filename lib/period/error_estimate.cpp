@@ -66,18 +66,15 @@ double abs_double(const T& x) {
 }  // namespace
 
 template <class T>
-GramRoundingInU gram_rounding_in_u(const Complex& c, const Geometry<T>& geo, const HarmonicForms<T>& hf,
-                                   const std::vector<std::vector<std::int64_t>>& cochains) {
-  const int V = c.num_vertices, E = c.num_edges(), n = static_cast<int>(hf.forms.cols());
-  if (hf.forms.rows() != E || hf.potentials.rows() != V || hf.residual_in_u.rows() != V ||
-      static_cast<int>(cochains.size()) != n || static_cast<int>(geo.weight.size()) != E)
-    throw Error(ErrorCode::usage, "gram_rounding_in_u: sizes of the complex, geometry and forms disagree");
-  // u in double; it underflows to 0 only above ~1070 bits, where it multiplies second-order terms only.
-  const double u = to_double(unit_roundoff<T>());
+std::vector<double> weight_errors_in_u(const Complex& c, const Geometry<T>& geo) {
   // Phase 1 (§2): per face, for the corner opposite a side of squared length a,
   // |δcot|/u ≤ 5 (a+b+c)/(4A) + 10 |cot| (1 + (a+b+c)²/(16A²)); δw_e = ½ Σ |δcot|.
-  std::vector<double> dw(E, 0.0), w(E);
-  for (int f = 0; f < c.num_faces(); ++f) {
+  const int E = c.num_edges(), F = c.num_faces();
+  if (static_cast<int>(geo.sq_length.size()) != E || static_cast<int>(geo.area.size()) != F ||
+      static_cast<int>(geo.cot.size()) != 3 * F)
+    throw Error(ErrorCode::usage, "weight_errors_in_u: geometry and complex disagree");
+  std::vector<double> dw(E, 0.0);
+  for (int f = 0; f < F; ++f) {
     double s = 0;
     for (int i = 0; i < 3; ++i) s += abs_double(geo.sq_length[c.he_edge[3 * f + i]]);
     const double fourA = 4 * abs_double(geo.area[f]);
@@ -87,7 +84,21 @@ GramRoundingInU gram_rounding_in_u(const Complex& c, const Geometry<T>& geo, con
       dw[c.he_edge[he]] += (5 * s / fourA + 10 * abs_double(geo.cot[he]) * shape) / 2;
     }
   }
-  for (int e = 0; e < E; ++e) w[e] = abs_double(geo.weight[e]);
+  return dw;
+}
+
+template <class T>
+GramRoundingInU gram_rounding_in_u(const Complex& c, const std::vector<T>& weights, const std::vector<double>& dw,
+                                   const HarmonicForms<T>& hf, const std::vector<std::vector<std::int64_t>>& cochains) {
+  const int V = c.num_vertices, E = c.num_edges(), n = static_cast<int>(hf.forms.cols());
+  if (hf.forms.rows() != E || hf.potentials.rows() != V || hf.residual_in_u.rows() != V ||
+      static_cast<int>(cochains.size()) != n || static_cast<int>(weights.size()) != E ||
+      static_cast<int>(dw.size()) != E)
+    throw Error(ErrorCode::usage, "gram_rounding_in_u: sizes of the complex, weights and forms disagree");
+  // u in double; it underflows to 0 only above ~1070 bits, where it multiplies second-order terms only.
+  const double u = to_double(unit_roundoff<T>());
+  std::vector<double> w(E);
+  for (int e = 0; e < E; ++e) w[e] = abs_double(weights[e]);
   std::vector<int> degree(V, 0);
   for (int e = 0; e < E; ++e)
     if (c.edge_tail(e) != c.edge_head(e)) {
@@ -278,9 +289,10 @@ ErrorEstimate<T> estimate_period_error(const PeriodResult<T>& result) {
 
 #define PM_X(T)                                                                                   \
   template ErrorEstimate<T> estimate_period_error<T>(const PeriodResult<T>&);                    \
-  template GramRoundingInU gram_rounding_in_u<T>(const Complex&, const Geometry<T>&,                \
-                                                 const HarmonicForms<T>&,                           \
-                                                 const std::vector<std::vector<std::int64_t>>&);    \
+  template std::vector<double> weight_errors_in_u<T>(const Complex&, const Geometry<T>&);            \
+  template GramRoundingInU gram_rounding_in_u<T>(const Complex&, const std::vector<T>&,               \
+                                                 const std::vector<double>&, const HarmonicForms<T>&, \
+                                                 const std::vector<std::vector<std::int64_t>>&);      \
   template Mpfr exact_mpfr<T>(const T&);                                                          \
   template PmMatrix<Mpfr> exact_mpfr_matrix<T>(const PmMatrix<T>&);                               \
   template T max_abs_entry<T>(const PmMatrix<T>&);

@@ -36,12 +36,18 @@ struct ErrorEstimate {
 template <class T>
 ErrorEstimate<T> estimate_period_error(const PeriodResult<T>& result);
 
-/// Phases 1–3 of the estimate (weight errors, residual norms, the rounding part of ΔH) on the complex
-/// the forms live on, evaluated in double in units of T's unit roundoff u (proofs/error-bounds.md
-/// §2, §2b): one pass over the faces and O(E·(2g)²) over the edges, no allocation per number.
-/// Needs hf.residual_in_u. Throws Error(usage) on size mismatch.
+/// Phase 1 of the estimate (proofs/error-bounds.md §2, §2b): the weight errors δw_e / u [E], in double,
+/// from the squared lengths, areas and cotangents. Throws Error(usage) on size mismatch.
 template <class T>
-GramRoundingInU gram_rounding_in_u(const Complex& complex, const Geometry<T>& geometry, const HarmonicForms<T>& hf,
+std::vector<double> weight_errors_in_u(const Complex& complex, const Geometry<T>& geometry);
+
+/// Phases 2–3 (residual norms, the rounding part of ΔH) on the complex the forms live on, evaluated in
+/// double in units of T's unit roundoff u (§2, §2b) from the cotan weights, the weight errors of
+/// weight_errors_in_u and the harmonic stage's forms, potentials and residual_in_u: O(E·(2g)²), no
+/// allocation per number. Throws Error(usage) on size mismatch.
+template <class T>
+GramRoundingInU gram_rounding_in_u(const Complex& complex, const std::vector<T>& weights,
+                                   const std::vector<double>& weight_errors, const HarmonicForms<T>& hf,
                                    const std::vector<std::vector<std::int64_t>>& cochains);
 
 /// x converted exactly to Mpfr at the current precision (which must hold T's bits).

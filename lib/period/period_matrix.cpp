@@ -334,6 +334,11 @@ PeriodResult<T> compute_period_matrices(const Complex& complex, const std::vecto
     work_cochains = &flipped.cochains;
   }
   out.negative_weights = geometry.negative_weights;
+  // The cotangents are needed only for the weights (computed) and the estimate's weight errors:
+  // free them before the harmonic stage (3F numbers at the working precision).
+  std::vector<double> weight_errors;
+  if (options.estimate_inputs) weight_errors = weight_errors_in_u<T>(*work_complex, geometry);
+  std::vector<T>().swap(geometry.cot);
   out.seconds_geometry = seconds(t0);
 
   t0 = clock::now();
@@ -347,7 +352,7 @@ PeriodResult<T> compute_period_matrices(const Complex& complex, const std::vecto
   out.seconds_harmonic = seconds(t0);
   if (options.estimate_inputs) {
     t0 = clock::now();
-    out.gram_rounding = gram_rounding_in_u<T>(*work_complex, geometry, hf, *work_cochains);
+    out.gram_rounding = gram_rounding_in_u<T>(*work_complex, geometry.weight, weight_errors, hf, *work_cochains);
     out.seconds_estimate_inputs = seconds(t0);
   }
 

@@ -262,6 +262,12 @@ typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve_mpfr_block(const
         mpfr_clear(t);
       });
     }
+    // Converged columns need only x from here: free b and r before the Boost result exists.
+    for (Column& s : col)
+      if (s.converged) {
+        s.b = CompactMpfrArray();
+        s.r = CompactMpfrArray();
+      }
     Matrix x = Matrix::Zero(n, K);
     for (int c = 0; c < K; ++c) {
       Column& s = col[c];
@@ -295,6 +301,7 @@ typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve_mpfr_block(const
         for (int i = 0; i < n; ++i) x(i, c) = xc(i);
       } else {
         for (int i = 0; i < n; ++i) mpfr_set(x(i, c).backend().data(), s.x.ptr(i), MPFR_RNDN);
+        s.x = CompactMpfrArray();
       }
       refinement_steps_[c] = s.steps;
       fallback_iterations_[c] = cg_iterations;

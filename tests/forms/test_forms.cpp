@@ -61,6 +61,48 @@ TEST_CASE("geometry: degenerate and impossible triangles throw degenerate_face")
   }
 }
 
+TEST_CASE("geometry: the raw-MPFR kernel gives the bits of the generic formulas, and names a degenerate face") {
+  // compute_geometry<Mpfr> runs its own kernel; triangle_area<Mpfr> and the cot/weight formulas
+  // written here with Boost numbers are the generic code: every number must agree bit for bit.
+  set_mpfr_precision_bits(200);
+  auto mesh = pm::test::torus_of_revolution<Mpfr>(9, 7, 2, 1, Diagonals::random, 0.2, 11);
+  Geometry<Mpfr> g = compute_geometry<Mpfr>(mesh.complex, mesh.sq_lengths);
+  const Complex& c = mesh.complex;
+  std::vector<Mpfr> w(c.num_edges(), Mpfr(0));
+  int mismatches = 0;
+  for (int f = 0; f < c.num_faces(); ++f) {
+    const Mpfr& l0 = mesh.sq_lengths[c.he_edge[3 * f]];
+    const Mpfr& l1 = mesh.sq_lengths[c.he_edge[3 * f + 1]];
+    const Mpfr& l2 = mesh.sq_lengths[c.he_edge[3 * f + 2]];
+    const Mpfr A = triangle_area<Mpfr>(l0, l1, l2), four_a = 4 * A;
+    const Mpfr cot[3] = {(l1 + l2 - l0) / four_a, (l2 + l0 - l1) / four_a, (l0 + l1 - l2) / four_a};
+    if (g.area[f] != A) ++mismatches;
+    for (int i = 0; i < 3; ++i)
+      if (g.cot[3 * f + i] != cot[i]) ++mismatches;
+  }
+  for (int h = 0; h < 3 * c.num_faces(); ++h) w[c.he_edge[h]] += g.cot[h] / 2;
+  for (int e = 0; e < c.num_edges(); ++e)
+    if (g.weight[e] != w[e]) ++mismatches;
+  CHECK(mismatches == 0);
+  // A flat triangle among good ones is named by its face number.
+  Complex two = build_complex(4, {{0, 1, 2}, {0, 2, 3}});
+  std::vector<Mpfr> sq(two.num_edges(), Mpfr(1));
+  for (int i = 0; i < 3; ++i) {  // face 1: sides 1, 2, 3 (squared 1, 4, 9): degenerate
+    const Mpfr v[3] = {1, 4, 9};
+    sq[two.he_edge[3 + i]] = v[i];
+  }
+  bool thrown = false;
+  try {
+    compute_geometry<Mpfr>(two, sq);
+  } catch (const Error& e) {
+    thrown = true;
+    CHECK(e.code() == ErrorCode::degenerate_face);
+    CHECK(e.element() == "face 1");
+  }
+  CHECK(thrown);
+  set_mpfr_precision_bits(128);
+}
+
 TEST_CASE("star-wedge: the published form is negative definite, the corrected one is the cotan form on closed cochains") {
   std::mt19937 rng(5);
   for (int trial = 0; trial < 50; ++trial) {
