@@ -27,18 +27,19 @@ Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> star_wedge_matrix_mpfr(
     const int f0 = static_cast<int>(static_cast<long long>(F) * b / blocks);
     const int f1 = static_cast<int>(static_cast<long long>(F) * (b + 1) / blocks);
     std::vector<Mpfr>& S = partial[b];
-    std::vector<Mpfr> vals(3 * static_cast<size_t>(K)), gv(3 * static_cast<size_t>(K));
+    std::vector<Mpfr> gv(3 * static_cast<size_t>(K));
     Mpfr M[3][3], t, inv;
     for (int f = f0; f < f1; ++f) {
+      // Signs folded into M: with v_i = s_i h_i, (vᵀ G v')_f = hᵀ G' h' for G'_ij = s_i s_j G_ij, and each
+      // rounded product or sum only changes sign (RNDN is symmetric), so the bits are those of the
+      // signed values, without copying them.
       const Mpfr* l[3];
+      int sign[3], edge[3];
       for (int i = 0; i < 3; ++i) {
-        const int h = 3 * f + i, e = complex.he_edge[h];
-        l[i] = &geometry.sq_length[e];
-        for (int k = 0; k < K; ++k) {
-          mpfr_ptr v = vals[3 * k + i].backend().data();
-          mpfr_set(v, forms(e, k).backend().data(), MPFR_RNDN);
-          if (complex.sign(h) < 0) mpfr_neg(v, v, MPFR_RNDN);
-        }
+        const int h = 3 * f + i;
+        edge[i] = complex.he_edge[h];
+        sign[i] = complex.sign(h);
+        l[i] = &geometry.sq_length[edge[i]];
       }
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
@@ -49,23 +50,25 @@ Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> star_wedge_matrix_mpfr(
             const int k = 3 - i - j;
             mpfr_add(m, l[i]->backend().data(), l[j]->backend().data(), MPFR_RNDN);
             mpfr_sub(m, m, l[k]->backend().data(), MPFR_RNDN);
+            if (sign[i] != sign[j]) mpfr_neg(m, m, MPFR_RNDN);
           }
         }
       mpfr_mul_si(inv.backend().data(), geometry.area[f].backend().data(), corrected ? 8 : 24, MPFR_RNDN);
       mpfr_ui_div(inv.backend().data(), 1, inv.backend().data(), MPFR_RNDN);
+      auto h = [&](int k, int i) -> mpfr_srcptr { return forms(edge[i], k).backend().data(); };
       for (int k = 0; k < K; ++k)
         for (int i = 0; i < 3; ++i) {
-          mpfr_ptr g = gv[3 * k + i].backend().data();
-          mpfr_mul(g, M[i][0].backend().data(), vals[3 * k].backend().data(), MPFR_RNDN);
-          mpfr_fma(g, M[i][1].backend().data(), vals[3 * k + 1].backend().data(), g, MPFR_RNDN);
-          mpfr_fma(g, M[i][2].backend().data(), vals[3 * k + 2].backend().data(), g, MPFR_RNDN);
+          mpfr_ptr g = gv[3 * k + i].backend().data();  // = s_i (M v_k)_i
+          mpfr_mul(g, M[i][0].backend().data(), h(k, 0), MPFR_RNDN);
+          mpfr_fma(g, M[i][1].backend().data(), h(k, 1), g, MPFR_RNDN);
+          mpfr_fma(g, M[i][2].backend().data(), h(k, 2), g, MPFR_RNDN);
         }
       for (int k = 0; k < K; ++k)
         for (int m = k; m < K; ++m) {
           mpfr_ptr tp = t.backend().data();
-          mpfr_mul(tp, vals[3 * k].backend().data(), gv[3 * m].backend().data(), MPFR_RNDN);
-          mpfr_fma(tp, vals[3 * k + 1].backend().data(), gv[3 * m + 1].backend().data(), tp, MPFR_RNDN);
-          mpfr_fma(tp, vals[3 * k + 2].backend().data(), gv[3 * m + 2].backend().data(), tp, MPFR_RNDN);
+          mpfr_mul(tp, h(k, 0), gv[3 * m].backend().data(), MPFR_RNDN);
+          mpfr_fma(tp, h(k, 1), gv[3 * m + 1].backend().data(), tp, MPFR_RNDN);
+          mpfr_fma(tp, h(k, 2), gv[3 * m + 2].backend().data(), tp, MPFR_RNDN);
           mpfr_ptr sk = S[static_cast<size_t>(k) * K + m].backend().data();
           mpfr_fma(sk, tp, inv.backend().data(), sk, MPFR_RNDN);
         }

@@ -22,28 +22,29 @@ Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> wedge_matrix_mpfr(
     const int f0 = static_cast<int>(static_cast<long long>(F) * b / blocks);
     const int f1 = static_cast<int>(static_cast<long long>(F) * (b + 1) / blocks);
     std::vector<Mpfr>& W = partial[b];
-    std::vector<Mpfr> vals(3 * static_cast<size_t>(K));
     Mpfr det, t;
     for (int f = f0; f < f1; ++f) {
+      // With x_i = s_i h_i: x_a y_b − x_b y_a = s_a s_b (h_a h'_b − h_b h'_a), and mpfr_fmms rounds
+      // exactly once, so negating the unsigned minor gives the signed one's bits (no copies).
+      int edge[3], sign[3];
       for (int i = 0; i < 3; ++i) {
-        const int h = 3 * f + i;
-        for (int k = 0; k < K; ++k) {
-          mpfr_ptr v = vals[3 * k + i].backend().data();
-          mpfr_set(v, forms(complex.he_edge[h], k).backend().data(), MPFR_RNDN);
-          if (complex.sign(h) < 0) mpfr_neg(v, v, MPFR_RNDN);
-        }
+        edge[i] = complex.he_edge[3 * f + i];
+        sign[i] = complex.sign(3 * f + i);
       }
       for (int k = 0; k < K; ++k)
         for (int l = k + 1; l < K; ++l) {
-          mpfr_srcptr x0 = vals[3 * k].backend().data(), x1 = vals[3 * k + 1].backend().data(),
-                      x2 = vals[3 * k + 2].backend().data();
-          mpfr_srcptr y0 = vals[3 * l].backend().data(), y1 = vals[3 * l + 1].backend().data(),
-                      y2 = vals[3 * l + 2].backend().data();
+          mpfr_srcptr x0 = forms(edge[0], k).backend().data(), x1 = forms(edge[1], k).backend().data(),
+                      x2 = forms(edge[2], k).backend().data();
+          mpfr_srcptr y0 = forms(edge[0], l).backend().data(), y1 = forms(edge[1], l).backend().data(),
+                      y2 = forms(edge[2], l).backend().data();
           mpfr_ptr d = det.backend().data(), tp = t.backend().data();
           mpfr_fmms(d, x1, y2, x2, y1, MPFR_RNDN);
+          if (sign[1] != sign[2]) mpfr_neg(d, d, MPFR_RNDN);
           mpfr_fmms(tp, x0, y2, x2, y0, MPFR_RNDN);
+          if (sign[0] != sign[2]) mpfr_neg(tp, tp, MPFR_RNDN);
           mpfr_sub(d, d, tp, MPFR_RNDN);
           mpfr_fmms(tp, x0, y1, x1, y0, MPFR_RNDN);
+          if (sign[0] != sign[1]) mpfr_neg(tp, tp, MPFR_RNDN);
           mpfr_add(d, d, tp, MPFR_RNDN);
           mpfr_ptr w = W[static_cast<size_t>(k) * K + l].backend().data();
           mpfr_add(w, w, d, MPFR_RNDN);
