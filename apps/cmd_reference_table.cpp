@@ -43,6 +43,7 @@ struct Entry {
 
 const char* kBranchX6 = "1,0;0.5,0.8660254037844386;-0.5,0.8660254037844386;-1,0;-0.5,-0.8660254037844386;0.5,-0.8660254037844386";
 const char* kBranchBolza = "0,0;1,0;-1,0;0,1;0,-1;inf";
+const char* kBranchFermat = "1,0;0,1;-1,0;0,-1";
 
 std::vector<Entry> table() {
   std::vector<Entry> t;
@@ -94,6 +95,31 @@ std::vector<Entry> table() {
                cover_family(kBranchBolza, 300000), {}, {"SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g2_bolza"}});
   t.push_back({"cover-legendre-2", "y^2 = x(x - 1)(x - 2), sphere cover, 2000 faces", cover("0,0;1,0;2,0", 2000),
                cover_family("0,0;1,0;2,0", 40000), {}, {"SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g1_legendre_2"}});
+  // Cyclic covers (genus 3): y^4 = 1 - x^4 and y^7 = x (x - 1)^2. Orders 2, 3: the Fermat family's
+  // observed orders (1.78 .. 1.98, then 3.00 after eliminating h^2; bench/RESULTS.md); the Klein
+  // quartic's discrete Omega is exact on every mesh (proofs/reference-surfaces.md §9 C5), so its
+  // levels differ by rounding only and the orders cannot be estimated from them.
+  auto cyclic = [](const std::string& sheets, const std::string& branch, const std::string& exponents, long long faces) {
+    Command c = {"generate", "cyclic", "--sheets", sheets, "--branch", branch};
+    if (!exponents.empty()) c.insert(c.end(), {"--exponents", exponents});
+    c.insert(c.end(), {"--faces", std::to_string(faces)});
+    return c;
+  };
+  auto cyclic_family = [&](const std::string& sheets, const std::string& branch, const std::string& exponents, long long faces) {
+    std::vector<Command> f;
+    for (int k = 0; k < 5; ++k) {
+      Command c = cyclic(sheets, branch, exponents, faces);
+      c.insert(c.end(), {"--levels", "5", "--level", std::to_string(k)});
+      f.push_back(c);
+    }
+    return f;
+  };
+  t.push_back({"cover-fermat-quartic", "Fermat quartic y^4 = 1 - x^4 (x^4 + y^4 = 1), 4-sheeted sphere cover, 2000 faces",
+               cyclic("4", kBranchFermat, "", 2000), cyclic_family("4", kBranchFermat, "", 300000), {2, 3},
+               {"SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g3_fermat_quartic"}});
+  t.push_back({"cover-klein-quartic", "Klein quartic y^7 = x (x - 1)^2 (x^3 y + y^3 + x = 0), 7-sheeted sphere cover, 2000 faces",
+               cyclic("7", "0,0;1,0", "1,2", 2000), cyclic_family("7", "0,0;1,0", "1,2", 300000), {2, 3},
+               {"SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g3_klein_quartic"}});
   t.push_back({"cover-clustered", "y^2 = x(x - 1)(x - 2)(x - 3)(x - 5) (inf a branch point), sphere cover, 2000 faces",
                cover("0,0;1,0;2,0;3,0;5,0", 2000), cover_family("0,0;1,0;2,0;3,0;5,0", 300000), {}, {}});
   for (int g : {2, 3}) {

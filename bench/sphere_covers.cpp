@@ -3,7 +3,10 @@
 // subdivision levels of one coarse mesh, with observed orders in h ~ F^(-1/2). Prints Markdown
 // rows for bench/RESULTS.md ("Reference values: branched covers and extrapolation", "Cyclic
 // covers: the genus-3 quartics").
-// Usage: bench_sphere_covers REFERENCE_JSON CURVE COARSE KMIN KMAX
+// Usage: bench_sphere_covers REFERENCE_JSON CURVE COARSE KMIN KMAX [--extrapolate]
+//   --extrapolate: also pm::extrapolate the levels (in double; `periodmatrix reference` uses 128 bits)
+//   with estimated orders and with orders 2,3,4 / 2,4,6, and print the estimate against the
+//   entry error (Sage brought into the limit's basis) and rho.
 //   CURVE: x6m1 | bolza | x4m1 | x3m1 | legendre2 (y^2) | fermat (y^4 = 1 - x^4) |
 //          klein (y^7 = x (x - 1)^2)
 #include <chrono>
@@ -15,6 +18,8 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "extrapolate/extrapolate.hpp"
+#include "reduce/symplectic.hpp"
 #include "json/json.hpp"
 #include "generate/reference_surfaces.hpp"
 #include "period/period_matrix.hpp"
@@ -68,6 +73,8 @@ int main(int argc, char** argv) {
   for (const ReferenceCurve& c : read_reference_curves(argv[1]))
     if (c.name == ref) refm = period_matrix_from_text<double>(c.riemann_matrix);
   if (refm.re.rows() == 0) throw Error(ErrorCode::usage, "no such reference curve", ref);
+  const bool extrapolation = argc > 6 && std::string(argv[6]) == "--extrapolate";
+  std::vector<ExtrapolationLevel<double>> levels;
   double prev = 0;
   long prevF = 0;
   for (int K = kmin; K <= kmax; ++K) {
@@ -90,5 +97,29 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     prev = d;
     prevF = F;
+    if (extrapolation) {
+      levels.push_back({"K" + std::to_string(K), F, {o.re, o.im}, IntMatrix()});
+    }
+  }
+  if (!extrapolation) return 0;
+  const ComplexMatrix<double>& refx = refm;
+  for (std::vector<double> orders : {std::vector<double>{}, {2, 3, 4}, {2, 4, 6}, {2, 3}, {2, 4}}) {
+    ExtrapolationOptions eo;
+    eo.orders = orders;
+    ExtrapolationResult<double> r;
+    try {
+      r = extrapolate<double>(levels, eo);
+    } catch (const Error& e) {
+      std::printf("| extrapolated (%s) | %s |\n", orders.empty() ? "estimated" : "given", e.what());
+      continue;
+    }
+    CompareOptions co;
+    co.search_radius = 0.5;
+    auto c = compare_period_matrices<double>(refx, r.omega, 0.5, co);
+    double entry = max_entry_difference<double>(apply_symplectic<double>(c.transform, refx), r.omega);
+    std::string os;
+    for (double p : r.orders) os += (os.empty() ? "" : ",") + std::to_string(p).substr(0, 4);
+    std::printf("| extrapolated (%s%s) | estimate %.2e | entry error %.2e | rho %.2e | %s |\n", orders.empty() ? "estimated: " : "", os.c_str(),
+                double(r.error_estimate), entry, double(c.distance), r.reliable ? "reliable" : r.warnings.front().c_str());
   }
 }
