@@ -82,11 +82,16 @@ bool is_generate_family(int argc, char** argv) {
 
 int cmd_generate_family(int argc, char** argv) {
   CmdArgs a = parse_cmd_args(argc, argv, {}, {"-o", "--branch", "--faces", "--levels", "--R", "--r", "--n", "--m", "--invert", "--sheets",
-                                             "--exponents"});
+                                             "--exponents", "--level"});
   if (a.positional.size() != 1 || !a.has("-o")) throw Error(ErrorCode::usage, "generate KIND ... -o FILE|DIR");
   const std::string kind = a.positional[0], out = a.get("-o");
   const long long levels = a.integer("--levels", 1);
   if (levels < 1 || levels > 10) throw Error(ErrorCode::usage, "--levels must be in [1, 10]");
+  // --level k: only the k-th member of the family, written to FILE.
+  const long long only = a.integer("--level", -1);
+  if (a.has("--level") && (!a.has("--levels") || only < 0 || only >= levels))
+    throw Error(ErrorCode::usage, "--level k needs --levels L and 0 <= k < L", a.get("--level"));
+  auto wanted = [&](int k) { return only < 0 || k == only; };
   std::vector<Surface> family;
   std::vector<std::string> names;
   if (kind == "hyperelliptic") {
@@ -94,6 +99,7 @@ int cmd_generate_family(int argc, char** argv) {
     std::vector<SpherePoint> b = parse_branch(a.get("--branch"));
     BranchedCoverPlan plan = plan_branched_cover(branch_point_count(b), a.integer("--faces", 0), int(levels - 1));
     for (int k = 0; k < levels; ++k) {
+      if (!wanted(k)) continue;
       family.push_back(hyperelliptic_sphere_cover(b, plan.coarse_vertices, k));
       names.push_back("level" + std::to_string(k) + ".pmi");
     }
@@ -104,6 +110,7 @@ int cmd_generate_family(int argc, char** argv) {
     BranchedCoverPlan plan =
         plan_branched_cover((int)curve.points.size(), a.integer("--faces", 0), int(levels - 1), curve.sheets);
     for (int k = 0; k < levels; ++k) {
+      if (!wanted(k)) continue;
       family.push_back(cyclic_sphere_cover(curve, plan.coarse_vertices, k));
       names.push_back("level" + std::to_string(k) + ".pmi");
     }
@@ -113,6 +120,7 @@ int cmd_generate_family(int argc, char** argv) {
     if (n < 3 || m < 3 || (n << (levels - 1)) > 20000 || (m << (levels - 1)) > 20000)
       throw Error(ErrorCode::usage, "torus family: n, m >= 3 and n 2^(levels-1), m 2^(levels-1) <= 20000");
     for (int k = 0; k < levels; ++k) {
+      if (!wanted(k)) continue;
       int nk = int(n << k), mk = int(m << k);
       family.push_back(torus_of_revolution(R, r, nk, mk));
       if (a.has("--invert")) {
@@ -126,6 +134,10 @@ int cmd_generate_family(int argc, char** argv) {
     throw Error(ErrorCode::usage, "--levels is available for torus, hyperelliptic and cyclic", kind);
   }
   auto has_ext = [&](const char* e) { return out.size() > 4 && out.compare(out.size() - 4, 4, e) == 0; };
+  if (only >= 0) {
+    write_one(family[0], out);
+    return 0;
+  }
   if (levels == 1 && (kind == "hyperelliptic" || kind == "cyclic" || has_ext(".off") || has_ext(".pmi"))) {
     write_one(family[0], out);
     return 0;

@@ -213,10 +213,13 @@ int branch_point_count(const std::vector<SpherePoint>& branch_points);
 /// * the metric g = ds_S^2 / prod_k |V - P_k|^{2(n-1)/n}, smooth on the cover in the charts
 ///   zeta = z^{1/n} at the branch points;
 /// * for n >= 3, the coarse triangles at a branch point are subdivided uniformly in zeta (their
-///   points at chart radius t^n |z_c|: the mesh is zeta-uniform there, with no coarse cells in
-///   zeta), which requires that no coarse edge joins two branch points (Error(usage): more faces).
-///   For n = 2 the subdivision is the central projection of hyperelliptic_sphere_cover, so that
-///   n = 2, a = 1 reproduces it bit for bit.
+///   points at chart radius t^n |z_c|: the mesh is zeta-uniform there; order 2 instead of 4/n),
+///   which needs no coarse edge between two branch points (such an edge's midpoint replaces a
+///   filler point; Error(usage) if that does not settle it). For n = 2 the subdivision is the
+///   central projection of hyperelliptic_sphere_cover, so that n = 2, a = 1 reproduces it bit for
+///   bit. Single meshes (subdivisions = 0) do not profit from this: for n >= 3 use a family.
+/// A coarse mesh that cannot resolve clustered branch points gives Error(usage, "give more
+/// --faces") (a triangle violating the triangle inequality), never a wrong mesh.
 /// Derivation: proofs/reference-surfaces.md, "Cyclic covers of the sphere".
 Surface cyclic_sphere_cover(const CyclicCurve& curve, int coarse_vertices, int subdivisions);
 

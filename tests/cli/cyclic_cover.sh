@@ -3,7 +3,7 @@
 # out closed, connected, orientable, of genus 3 (Riemann-Hurwitz) with about --faces faces; the
 # Klein quartic's modulus is exact on any mesh (C5), so two resolutions agree to 1e-10 under
 # `compare`; n = 2 writes the same file as `generate hyperelliptic`; a --levels family is nested
-# (face counts x4); usage errors (gcd, duplicates, too few points, inf unbranched) exit 2 naming the
+# (face counts x4) and --level k writes its k-th member; usage errors (gcd, duplicates, too few points, inf unbranched) exit 2 naming the
 # offending point.
 CLI_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$CLI_DIR/common.bash"
@@ -55,6 +55,14 @@ f = [int(x) for x in open(sys.argv[1]).read().split()]
 assert len(f) == 3 and f[1] == 4 * f[0] and f[2] == 4 * f[1] and abs(f[2] / 20000 - 1) <= 0.2, f
 PY
 fi
+
+run one generate cyclic --sheets 3 --branch "0,0;1,0" --faces 20000 --levels 3 --level 2 -o "$WORK/one.pmi"
+if expect_status one 0; then
+  cmp -s "$WORK/one.pmi" "$WORK/fam/level2.pmi" && pass "--level 2 writes the family's level 2, byte for byte" \
+    || fail "--level 2 differs from the family's level2.pmi"
+fi
+run badlevel generate cyclic --sheets 3 --branch "0,0;1,0" --faces 20000 --levels 3 --level 3 -o "$WORK/x.pmi"
+[ "$RC" -eq "$USAGE" ] && pass "--level outside the family: usage error" || fail "--level 3 of 3: status $RC"
 
 # usage errors: name the offending point
 bad() {  # bad NAME EXPECTED-TEXT ARGS...
