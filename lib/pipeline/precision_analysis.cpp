@@ -132,6 +132,7 @@ Verification verify_periods(const Surface& input, const DoubledSurface* doubled,
   const Complex& complex = doubled ? doubled->surface.complex : input.complex;
   PeriodOptions po = options;
   po.keep_harmonic_forms = false;
+  po.estimate_inputs = false;  // the verification run needs no error estimate of its own
   po.harmonic.estimate_condition = false;
   if (po.harmonic.solver.kind == SolverKind::cholmod) po.harmonic.solver.kind = SolverKind::automatic;
   po.harmonic.solver.tolerance = 0;  // the rounding level of the verification precision
