@@ -1,9 +1,12 @@
 #include "cli.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -11,6 +14,47 @@
 #include "doubling/punch.hpp"
 
 namespace pm::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The command's stderr progress: one line per stage, "periodmatrix: [component i: ]STAGE S s (at
+/// T s)", S the stage's duration and T the time since loading began. Lines are held back until
+/// the run has taken 2 s (PERIODMATRIX_PROGRESS_AFTER seconds when set) and then all printed, so
+/// a short run prints none and a long one shows every stage from "read" on.
+class Progress {
+ public:
+  void stage(const std::string& prefix, std::string_view name, double seconds) {
+    const double at = std::chrono::duration<double>(Clock::now() - start_).count();
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " %.2f s (at %.1f s)\n", seconds, at);
+    held_ += "periodmatrix: " + prefix + std::string(name) + buf;
+    if (at >= after_) {
+      std::fputs(held_.c_str(), stderr);
+      std::fflush(stderr);
+      held_.clear();
+    }
+  }
+  std::vector<StageTime> load_stages;  ///< "read" and "validate" of the last load_input
+
+ private:
+  Clock::time_point start_ = Clock::now();
+  double after_ = [] {
+    const char* env = std::getenv("PERIODMATRIX_PROGRESS_AFTER");
+    char* end = nullptr;
+    const double v = env ? std::strtod(env, &end) : 2.0;
+    return env && end != env && v >= 0 ? v : 2.0;
+  }();
+  std::string held_;
+};
+
+Progress& progress() {
+  static Progress p;
+  return p;
+}
+
+}  // namespace
 
 std::vector<std::vector<std::int64_t>> read_cycles_file(const std::string& path) {
   std::ifstream in(path);
@@ -48,6 +92,13 @@ std::vector<Surface> load_input(const CmdArgs& a, const std::string& path, bool 
   lo.allow_nonorientable = allow_nonorientable;
   lo.keep_decimal_text = a.has("--exact-input");  // exact input parses the decimal text
   lo.weld_tolerance = a.number("--weld-tolerance", 0.0);
+  Progress& pr = progress();
+  pr.load_stages.clear();
+  const bool quiet = a.has("--quiet");
+  lo.progress = [&pr, quiet](std::string_view stage, double seconds) {
+    pr.load_stages.push_back({std::string(stage), seconds});
+    if (!quiet) pr.stage("", stage, seconds);
+  };
   std::vector<Surface> surfaces = load_surfaces(path, lo);
   if (a.has("--punch")) {
     if (surfaces.size() != 1) throw Error(ErrorCode::usage, "--punch needs a mesh with one component", path);
@@ -89,16 +140,21 @@ std::vector<Analysis> analyze_all(const CmdArgs& a, const std::vector<Surface>& 
   std::vector<Analysis> out;
   const bool quiet = a.has("--quiet");
   for (size_t i = 0; i < surfaces.size(); ++i) {
-    if (!quiet && surfaces[i].complex.num_faces() > 200000)
-      std::cerr << "periodmatrix: component " << i << ": " << surfaces[i].complex.num_faces() << " faces...\n";
     AnalysisOptions o = options;
-    if (!quiet)
-      o.progress = [i](std::string_view stage, double seconds) {
-        if (seconds >= 2.0)
-          std::fprintf(stderr, "periodmatrix: component %zu: %.*s done at %.1f s\n", i, static_cast<int>(stage.size()),
-                       stage.data(), seconds);
+    Progress& pr = progress();
+    if (!quiet) {
+      const std::string prefix = surfaces.size() > 1 ? "component " + std::to_string(i) + ": " : "";
+      auto last = std::make_shared<double>(0.0);  // analyze() reports times since it began
+      o.progress = [&pr, prefix, last](std::string_view stage, double since_start) {
+        pr.stage(prefix, stage, since_start - *last);
+        *last = since_start;
       };
+    }
     Analysis r = analyze(surfaces[i], o);
+    // The file's loading comes first in every component's timings (shared by all components).
+    r.timings.stages.insert(r.timings.stages.begin(), pr.load_stages.begin(), pr.load_stages.end());
+    r.timings.load_s = 0;
+    for (const StageTime& st : pr.load_stages) r.timings.load_s += st.seconds;
     if (!r.orientable)
       throw Error(ErrorCode::non_orientable,
                   "a non-orientable surface is not a Riemann surface and has no period matrix "

@@ -147,8 +147,10 @@ void render_component(std::ostringstream& os, const Analysis& c, const std::stri
   if (c.double_genus >= 0)
     os << "  real structure of the double: max |Re Omega - K/2| = " << to_decimal(c.max_abs_re_minus_half_K, 3)
        << " (K in --json)\n";
-  os << "  time: topology " << seconds(c.timings.topology_s) << " s, harmonic forms " << seconds(c.timings.harmonic_s)
-     << " s, periods " << seconds(c.timings.periods_s) << " s\n";
+  os << "  time: " << seconds(c.timings.load_s + c.timings.analyze_s) << " s:";
+  for (std::size_t k = 0; k < c.timings.stages.size(); ++k)
+    os << (k ? ", " : " ") << c.timings.stages[k].name << " " << seconds(c.timings.stages[k].seconds);
+  os << " (s)\n";
 }
 
 }  // namespace

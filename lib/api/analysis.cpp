@@ -105,12 +105,18 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-/// Reports the end of each stage to options.progress.
+/// Reports the end of each stage to options.progress (seconds since analyze() began) and records
+/// its duration in Timings::stages.
 struct StageClock {
   const AnalysisOptions& options;
+  Timings& timings;
   Clock::time_point start = Clock::now();
-  void done(std::string_view stage) const {
-    if (options.progress) options.progress(stage, seconds_since(start));
+  Clock::time_point last = start;
+  void done(std::string_view stage) {
+    const Clock::time_point now = Clock::now();
+    timings.stages.push_back({std::string(stage), std::chrono::duration<double>(now - last).count()});
+    last = now;
+    if (options.progress) options.progress(stage, std::chrono::duration<double>(now - start).count());
   }
 };
 
@@ -412,7 +418,7 @@ ErrorEstimateSummary summary_of(const ErrorEstimate<T>& e) {
 /// The numeric stages at scalar T: periods, error estimate, verify, certify.
 template <class T>
 void numeric_stages(const Surface& input, const DoubledSurface* d, const SymplecticBasis& basis,
-                    const AnalysisOptions& options, const StageClock& clock, Analysis& a) {
+                    const AnalysisOptions& options, StageClock& clock, Analysis& a) {
   std::vector<T> sq = squared_lengths<T>(input);
   if (d) sq = pull_back_edge_values(*d, sq);
   const Complex& complex = d ? d->surface.complex : input.complex;
@@ -422,13 +428,15 @@ void numeric_stages(const Surface& input, const DoubledSurface* d, const Symplec
   po.harmonic.solver.deterministic = po.harmonic.solver.deterministic || options.deterministic;
   a.threads = resolved_threads(po.harmonic.solver);
   a.blas_threads = resolved_blas_threads(po.harmonic.solver);
+  a.deterministic = po.harmonic.solver.deterministic;
   po.intrinsic_delaunay = options.intrinsic_delaunay;
   po.keep_harmonic_forms = options.keep_forms;
   po.estimate_inputs = options.error_estimate;
-  // The harmonic stages (factor, solves, condition) reach options.progress, timed from analyze().
-  if (options.progress) po.harmonic.progress = [&clock](std::string_view stage, double) { clock.done(stage); };
+  // The geometry and harmonic stages (geometry, factor, solves, condition) reach the clock.
+  po.harmonic.progress = [&clock](std::string_view stage, double) { clock.done(stage); };
   auto t0 = Clock::now();
   PeriodResult<T> r = compute_period_matrices<T>(complex, sq, basis.dual_cochains, po);
+  po.harmonic.progress = nullptr;  // the checks below (error estimate, verify) report as one stage each
   a.timings.total_s = seconds_since(t0);
   a.timings.geometry_s = r.seconds_geometry;
   a.timings.harmonic_s = r.seconds_harmonic;
@@ -491,7 +499,7 @@ void numeric_stages(const Surface& input, const DoubledSurface* d, const Symplec
 
 template <class T>
 void numeric_in_input_numbering(const Surface& input, const DoubledSurface* d, const SymplecticBasis& basis,
-                                const AnalysisOptions& options, const StageClock& clock, Analysis& a) {
+                                const AnalysisOptions& options, StageClock& clock, Analysis& a) {
   try {
     numeric_stages<T>(input, d, basis, options, clock, a);
   } catch (const Error& e) {
@@ -548,14 +556,14 @@ Topology topology(const Surface& s, const AnalysisOptions& options) {
 }
 
 Analysis analyze(const Surface& s, const AnalysisOptions& options) {
-  StageClock clock{options};
   Analysis a;
+  StageClock clock{options, a.timings};
   a.precision = options.precision;
   a.precision_name = options.precision.name();
   a.default_method = options.method;
   a.intrinsic_delaunay = options.intrinsic_delaunay;
   topology_counts(s, a);
-  clock.done("topology");
+  clock.done("homology");
   std::vector<std::string> notes = s.notes;
   if (!a.orientable) {
     a.timings.analyze_s = seconds_since(clock.start);

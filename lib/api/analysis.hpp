@@ -77,8 +77,10 @@ struct AnalysisOptions {
   /// Pin every library (BLAS included) to one fixed configuration: bit-identical on any machine
   /// with the same binaries, whatever the thread count asked.
   bool deterministic = false;
-  /// Called at the end of every stage ("homology", "basis", "geometry", "factor", "solves",
-  /// "periods", ...) with the seconds since analyze() began; empty: silent.
+  /// Called at the end of every stage ("homology", "doubling", "basis", "geometry", "factor",
+  /// "solves", "condition", "periods", "error_estimate", "verify", "certify", "exact"; those that
+  /// run) with the seconds since analyze() began; empty: silent. Timings::stages holds the same
+  /// stages with their durations.
   std::function<void(std::string_view stage, double seconds)> progress;
 };
 
@@ -196,11 +198,22 @@ struct Certificate {
 /// What the solver did.
 using SolverSummary = SolveReport;
 
-/// Wall-clock seconds per stage. load_s is set by load_surfaces' caller (the CLI) or 0.
+/// One stage's wall-clock seconds (its own duration, not the time since the start).
+struct StageTime {
+  std::string name;  ///< "read", "validate", "homology", "basis", "geometry", "factor", ...
+  double seconds = 0;
+};
+
+/// Wall-clock seconds per stage. load_s (reading + validation of the whole file, shared by its
+/// components) is set by load_surfaces' caller (the CLI) or 0.
 struct Timings {
   double load_s = 0, topology_s = 0, geometry_s = 0, harmonic_s = 0, periods_s = 0, total_s = 0;
   double error_estimate_s = 0, verify_s = 0, certify_s = 0;
   double analyze_s = 0;  ///< wall clock of the whole analyze() call
+  /// Every stage in pipeline order: analyze() appends the stages it reports to
+  /// AnalysisOptions::progress (their durations sum to analyze_s up to bookkeeping); the CLI puts
+  /// the file's "read" and "validate" in front.
+  std::vector<StageTime> stages;
 };
 
 /// The topology of one connected component (no numerics).
@@ -249,6 +262,7 @@ struct Analysis : Topology {
   std::optional<Dump> dump;  ///< options.keep_forms
   int threads = 1;       ///< threads of the library's loops in this run
   int blas_threads = 1;  ///< threads of the BLAS under CHOLMOD in this run
+  bool deterministic = false;  ///< the run was pinned to one fixed configuration (BLAS on one thread)
 
   /// The default method's Ω rounded to double (g×g; 0×0 for genus 0). Throws
   /// Error(non_orientable) for a non-orientable surface.

@@ -46,8 +46,8 @@ struct HarmonicOptions {
   bool estimate_condition = true;
   int condition_iterations = 12;  ///< Lanczos steps for λmax (one product with L each)
   int condition_solves = 4;       ///< Lanczos steps on L⁻¹ for λmin (one double solve each)
-  /// Called at the end of each numeric stage ("factor", "solves", "condition") with the seconds
-  /// that stage took; empty: silent.
+  /// Called at the end of each numeric stage ("factor", "solves", "condition"; and "geometry"
+  /// by compute_period_matrices) with the seconds that stage took; empty: silent.
   std::function<void(std::string_view stage, double seconds)> progress;
 };
 

@@ -245,6 +245,18 @@ Json exact_json(const ExactPeriods& e) {
 
 std::string seconds_text(double s) { return to_decimal(s, 3); }
 
+/// timings.stages: every stage's own seconds in pipeline order ("read", "validate", "homology",
+/// "basis", "geometry", "factor", "solves", "condition", "periods", ...), then load_s (reading and
+/// validation of the file), analyze_s and wall_s = load_s + analyze_s.
+void put_stage_timings(Json& timing, const Timings& t) {
+  Json stages = Json::object();
+  for (const StageTime& st : t.stages) stages[st.name] = seconds_text(st.seconds);
+  timing["stages"] = std::move(stages);
+  timing["load_s"] = seconds_text(t.load_s);
+  timing["analyze_s"] = seconds_text(t.analyze_s);
+  timing["wall_s"] = seconds_text(t.load_s + t.analyze_s);
+}
+
 /// The numeric members of a component at a floating precision.
 void put_numeric(Json& j, const Analysis& a) {
   j["period_matrix"] = re_im(a.omega_decimal(a.default_method));
@@ -261,6 +273,9 @@ void put_numeric(Json& j, const Analysis& a) {
   solve["relative_residual"] = to_decimal(a.solver.relative_residual, 3);
   solve["converged"] = a.solver.converged;
   if (!a.solver.note.empty()) solve["note"] = a.solver.note;
+  solve["threads"] = a.threads;            // the library's own loops (fixed-order reductions)
+  solve["blas_threads"] = a.blas_threads;  // CHOLMOD's BLAS: its count changes the last bits
+  solve["deterministic"] = a.deterministic;
   j["solver"] = std::move(solve);
   Json disc = Json::object();
   disc["negative_weights_input"] = a.negative_weights_input;
@@ -277,6 +292,7 @@ void put_numeric(Json& j, const Analysis& a) {
   timing["harmonic_s"] = seconds_text(a.timings.harmonic_s);
   timing["periods_s"] = seconds_text(a.timings.periods_s);
   timing["total_s"] = seconds_text(a.timings.total_s);
+  put_stage_timings(timing, a.timings);
   j["timings"] = std::move(timing);
 }
 
@@ -311,6 +327,7 @@ Json analysis_object(const Analysis& a) {
     j["methods"] = methods_json(a, false);
     Json timing = Json::object();
     timing["topology_s"] = seconds_text(a.timings.topology_s);
+    put_stage_timings(timing, a.timings);
     j["timings"] = std::move(timing);
   } else {
     put_numeric(j, a);

@@ -1,5 +1,6 @@
 // File access and format dispatch.
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <fcntl.h>
@@ -112,6 +113,12 @@ std::vector<Surface> load_surfaces_from_bytes(std::string_view data, MeshFormat 
 }
 
 std::vector<Surface> load_surfaces(const std::string& path, const LoadOptions& options) {
+  auto t0 = std::chrono::steady_clock::now();
+  auto stage = [&](std::string_view name) {
+    const auto now = std::chrono::steady_clock::now();
+    if (options.progress) options.progress(name, std::chrono::duration<double>(now - t0).count());
+    t0 = now;
+  };
   MappedFile mapped(path);
   std::string read;  // when the file cannot be mapped (empty, a pipe, ...)
   if (!mapped.mapped()) read = read_file_bytes(path);
@@ -119,13 +126,17 @@ std::vector<Surface> load_surfaces(const std::string& path, const LoadOptions& o
   const MeshFormat format = detect_format(path, data);
   std::vector<Surface> surfaces;
   if (format == MeshFormat::pmi) {
-    surfaces = surfaces_from_intrinsic(read_pmi(data), options);
+    IntrinsicMesh mesh = read_pmi(data);
+    stage("read");
+    surfaces = surfaces_from_intrinsic(mesh, options);
   } else {
     PolygonMesh mesh = read_polygons(data, format, options);
     mapped.release();  // the text is not needed by validation
     std::string().swap(read);
+    stage("read");
     surfaces = surfaces_from_polygons(std::move(mesh), options);
   }
+  stage("validate");
   for (std::size_t i = 0; i < surfaces.size(); ++i) surfaces[i].component = static_cast<int>(i);
   return surfaces;
 }

@@ -27,6 +27,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,6 +47,9 @@ struct LoadOptions {
   /// (AnalysisOptions::exact_input, --exact-input) parses exactly; without it the surfaces hold
   /// only the nearest doubles, and loading is faster and smaller.
   bool keep_decimal_text = false;
+  /// Called by load_surfaces after "read" (parsing the file) and "validate" (validation and the
+  /// complexes) with the seconds that stage took; empty: silent.
+  std::function<void(std::string_view stage, double seconds)> progress;
 };
 
 enum class MeshFormat { off, obj, ply, pmi, stl };

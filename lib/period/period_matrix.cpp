@@ -340,6 +340,7 @@ PeriodResult<T> compute_period_matrices(const Complex& complex, const std::vecto
   if (options.estimate_inputs) weight_errors = weight_errors_in_u<T>(*work_complex, geometry);
   std::vector<T>().swap(geometry.cot);
   out.seconds_geometry = seconds(t0);
+  if (options.harmonic.progress) options.harmonic.progress("geometry", out.seconds_geometry);
 
   t0 = clock::now();
   HarmonicForms<T> hf = harmonic_projection<T>(*work_complex, geometry, *work_cochains, options.harmonic);

@@ -262,13 +262,24 @@ TEST_CASE("api: options.progress reports every stage once, in pipeline order, wi
     CHECK(std::count(stages.begin(), stages.end(), name) == 1);
     return it - stages.begin();
   };
-  const auto topo = position("topology"), basis = position("basis"), factor = position("factor"),
-             solves = position("solves"), periods = position("periods");
-  CHECK(topo < basis);
-  CHECK(basis < factor);
+  const auto homology = position("homology"), basis = position("basis"), geometry = position("geometry"),
+             factor = position("factor"), solves = position("solves"), periods = position("periods");
+  CHECK(homology < basis);
+  CHECK(basis < geometry);
+  CHECK(geometry < factor);
   CHECK(factor < solves);
   CHECK(solves < periods);
   for (std::size_t i = 1; i < times.size(); ++i) CHECK(times[i] >= times[i - 1]);
+  // Timings::stages: the same stages, in the same order, with durations that add up to the run.
+  REQUIRE(a.timings.stages.size() == stages.size());
+  double sum = 0;
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    CHECK(a.timings.stages[i].name == stages[i]);
+    CHECK(a.timings.stages[i].seconds >= 0);
+    sum += a.timings.stages[i].seconds;
+  }
+  CHECK(sum == doctest::Approx(times.back()).epsilon(1e-9));
+  CHECK(sum <= a.timings.analyze_s);
   // No callback: silent, same result.
   CHECK(analyze(default_genus2_surface(), at("double")).omega_decimal().re == a.omega_decimal().re);
 }
