@@ -67,5 +67,9 @@ PY
 # to_json of the typed analyses is the CLI's document (timings are wall clock).
 "$cli" period "$work/g2.off" --json > "$work/cli.json"
 "$work/consumer/build/to_json" "$work/g2.off" > "$work/api.json"
-strip() { grep -v '_s": "' "$1"; }
+# (the lines strictly inside every "timings" object: the CLI's also lists the file's read/validate)
+strip() {
+  awk 'depth > 0 { depth += gsub(/\{/, "{") - gsub(/\}/, "}"); if (depth > 0) next }
+       /"timings": \{/ { depth = 1 } { print }' "$1"
+}
 diff <(strip "$work/cli.json") <(strip "$work/api.json") && echo "ok: pm::to_json is the CLI's --json"
