@@ -2,8 +2,15 @@
 // See README.md for the commands and the JSON schema. A subcommand is a function
 // `int cmd_NAME(int argc, char** argv)` in apps/cmd_*.cpp (the arguments after its command word,
 // parsed with parse_cmd_args), declared in apps/cli.hpp or apps/cmd_*.hpp and listed in kCommands.
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <iostream>
 #include <string>
+
+#if defined(__linux__) && defined(__GLIBC__)
+#include <unistd.h>
+#endif
 
 #include "cli.hpp"
 #include "cmd_reference.hpp"
@@ -78,7 +85,29 @@ int dispatch(int argc, char** argv) {
 
 }  // namespace
 
+/// Large blocks on transparent huge pages (issue 9): when the kernel gives huge pages only on
+/// request (THP mode "madvise"), glibc's malloc asks for them with the tunable
+/// glibc.malloc.hugetlb=1, which must be in the environment when the process starts; so the
+/// process re-executes itself once with it (one exec, about a millisecond). It changes the page
+/// faults of the large arrays (one per 2 MiB instead of one per 4 KiB), never a result.
+/// Skipped when GLIBC_TUNABLES is already set (the user's choice wins) or PERIODMATRIX_NO_HUGEPAGES
+/// is set. Measured in bench/RESULTS.md, "Period at 1.66M faces: huge pages".
+void reexec_with_huge_page_malloc(char** argv) {
+#if defined(__linux__) && defined(__GLIBC__)
+  if (std::getenv("GLIBC_TUNABLES") || std::getenv("PERIODMATRIX_NO_HUGEPAGES")) return;
+  std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string line;
+  if (!std::getline(mode, line) || line.find("[madvise]") == std::string::npos) return;
+  if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 0) != 0) return;
+  execv("/proc/self/exe", argv);
+  unsetenv("GLIBC_TUNABLES");  // exec failed: go on without it
+#else
+  (void)argv;
+#endif
+}
+
 int main(int argc, char** argv) {
+  reexec_with_huge_page_malloc(argv);
   try {
     return dispatch(argc, argv);
   } catch (const pm::Error& e) {

@@ -5,7 +5,8 @@
 // writes: 12F triplets (4 per half-edge: cot/2 on ii, jj and -cot/2 on ij, ji) with setFromTriplets,
 // then CholmodSupernodalLLT with default settings (analyse, factor, one 2g-column solve).
 //
-//   bench_orderings MESH [REPEATS] [all|baseline]   (baseline: only the triplet baseline)
+//   bench_orderings MESH [REPEATS] [all|baseline|amd|metis|nesdis|cholmod_default|bfs_nd]
+//   (baseline: only the triplet baseline; an ordering's name: only that ordering)
 // prints one key=value line per (ordering, repeat): assemble_s analyse_s factor_s solve_s total_s
 // lnz flops.
 #include <Eigen/CholmodSupport>
@@ -48,7 +49,8 @@ int main(int argc, char** argv) {
   }
   try {
     const int repeats = argc > 2 ? std::atoi(argv[2]) : 1;
-    const bool only_baseline = argc > 3 && std::string(argv[3]) == "baseline";
+    const std::string which = argc > 3 ? argv[3] : "all";  // all | baseline | one ordering's name
+    const bool only_baseline = which == "baseline";
     std::vector<pm::Surface> surfaces = pm::load_surfaces(argv[1]);
     const pm::Surface& s = surfaces.at(0);
     const pm::Complex& c = s.complex;
@@ -70,7 +72,7 @@ int main(int argc, char** argv) {
                   {"cholmod_default", pm::FillOrdering::cholmod_default},
                   {"bfs_nd", pm::FillOrdering::bfs_nd}};
     for (int rep = 0; rep < repeats; ++rep) {
-      {  // the baseline
+      if (which == "all" || which == "baseline") {  // the baseline
         double t0 = now(), c0 = cpu_now();
         std::vector<Eigen::Triplet<double, int>> trip;
         trip.reserve(12 * static_cast<size_t>(c.num_faces()));
@@ -103,6 +105,7 @@ int main(int argc, char** argv) {
       }
       for (const auto& o : orders) {
         if (only_baseline) break;
+        if (which != "all" && which != o.name) continue;
         double t0 = now(), c0 = cpu_now();
         pm::DoubleLaplacianFactor f;
         pm::DoubleFactorOptions fo;

@@ -584,3 +584,71 @@ TEST_CASE("orderings: BFS nested dissection returns a permutation, components in
     CHECK(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
   }
 }
+
+namespace {
+/// Nonzeros of the Cholesky factor (diagonal included) of a matrix with the given graph,
+/// eliminated in `order`: the exact symbolic elimination (adjacency sets), for small graphs.
+long long cholesky_fill(int n, const std::vector<int>& start, const std::vector<int>& adj, const std::vector<int>& order) {
+  std::vector<std::vector<int>> nbr(n);
+  for (int u = 0; u < n; ++u) nbr[u].assign(adj.begin() + start[u], adj.begin() + start[u + 1]);
+  std::vector<char> gone(n, 0);
+  long long fill = 0;
+  for (int v : order) {
+    std::vector<int> live;
+    for (int w : nbr[v])
+      if (!gone[w] && w != v) live.push_back(w);
+    std::sort(live.begin(), live.end());
+    live.erase(std::unique(live.begin(), live.end()), live.end());
+    fill += 1 + static_cast<long long>(live.size());
+    for (int a : live)  // the eliminated vertex's neighbours become a clique
+      nbr[a].insert(nbr[a].end(), live.begin(), live.end());
+    gone[v] = 1;
+  }
+  return fill;
+}
+}  // namespace
+
+TEST_CASE("orderings: BFS nested dissection fills far less than the natural order on a grid, and its last vertices separate") {
+  const int nx = 40, ny = 40, n = nx * ny;
+  std::vector<std::array<int, 2>> edges;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const int v = i * ny + j;
+      if (i + 1 < nx) edges.push_back({v, v + ny});
+      if (j + 1 < ny) edges.push_back({v, v + 1});
+      if (i + 1 < nx && j + 1 < ny) edges.push_back({v, v + ny + 1});  // triangulated
+    }
+  std::vector<int> start(n + 1, 0), adj;
+  for (auto [u, v] : edges) ++start[u + 1], ++start[v + 1];
+  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+  adj.resize(start[n]);
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (auto [u, v] : edges) adj[next[u]++] = v, adj[next[v]++] = u;
+  std::vector<int> natural(n);
+  for (int v = 0; v < n; ++v) natural[v] = v;
+  const std::vector<int> nd = bfs_nested_dissection(n, start, adj);
+  const long long fill_natural = cholesky_fill(n, start, adj, natural), fill_nd = cholesky_fill(n, start, adj, nd);
+  MESSAGE("40x40 triangulated grid: fill natural " << fill_natural << ", BFS-ND " << fill_nd);
+  // Banded natural order: ~n * ny; nested dissection O(n log n): 0.51 of it at this size (measured).
+  CHECK(fill_nd * 5 < fill_natural * 3);
+  // The top separator is ordered last: removing the last 2 ny vertices (a separator of a 40x40
+  // grid needs about ny) disconnects the graph.
+  const int k = 2 * ny;
+  std::vector<char> removed(n, 0);
+  for (int i = n - k; i < n; ++i) removed[nd[i]] = 1;
+  std::vector<int> comp(n, -1);
+  int components = 0;
+  for (int s = 0; s < n; ++s) {
+    if (removed[s] || comp[s] >= 0) continue;
+    std::vector<int> stack{s};
+    comp[s] = components;
+    while (!stack.empty()) {
+      const int u = stack.back();
+      stack.pop_back();
+      for (int j = start[u]; j < start[u + 1]; ++j)
+        if (!removed[adj[j]] && comp[adj[j]] < 0) comp[adj[j]] = components, stack.push_back(adj[j]);
+    }
+    ++components;
+  }
+  CHECK(components >= 2);
+}
