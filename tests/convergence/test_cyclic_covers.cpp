@@ -8,50 +8,17 @@
 #include <filesystem>
 #include <numbers>
 
+#include "../generate/sphere_points.hpp"
 #include "generate/reference_surfaces.hpp"
 #include "json/json.hpp"
-#include "period/period_matrix.hpp"
-#include "reduce/compare.hpp"
-#include "topology/symplectic.hpp"
+#include "period_helpers.hpp"
 
 using namespace pm;
+using namespace pm::test;
 
 namespace {
 constexpr double pi = std::numbers::pi;
 using C = std::complex<double>;
-
-ComplexMatrix<double> omega_of(const Surface& s) {
-  std::vector<double> l = s.squared_lengths_double();
-  for (double& x : l) x = std::sqrt(x);
-  SymplecticBasis basis = compute_symplectic_basis(s.complex, l);
-  auto r = compute_period_matrices<double>(s.complex, squared_lengths<double>(s), basis.dual_cochains);
-  auto o = r.method("energy").omega;
-  return {o.re, o.im};
-}
-
-double distance(const ComplexMatrix<double>& a, const ComplexMatrix<double>& b) {
-  CompareOptions co;
-  co.search_radius = 0.5;
-  auto c = compare_period_matrices<double>(a, b, 0.5, co);
-  REQUIRE(!c.distance_is_lower_bound);
-  CHECK(!c.mirror);
-  return c.distance;
-}
-
-std::vector<SpherePoint> points(std::initializer_list<C> xs, bool inf = false) {
-  std::vector<SpherePoint> v;
-  for (C x : xs) v.push_back({x});
-  if (inf) v.push_back({{0, 0}, true});
-  return v;
-}
-
-std::vector<SpherePoint> roots_of_unity(int m) {
-  std::vector<SpherePoint> v;
-  for (int k = 0; k < m; ++k) v.push_back({std::polar(1.0, 2 * pi * k / m)});
-  return v;
-}
-
-double rate(double e0, double e1, long long f0, long long f1) { return std::log(e0 / e1) / (0.5 * std::log(double(f1) / f0)); }
 
 ComplexMatrix<double> sage(const std::string& name) {
   const std::string path = std::string(PM_SHARED_DIR) + "/reference/riemann_matrices.json";

@@ -14,35 +14,19 @@
 #include "period/period_matrix.hpp"
 #include "reduce/compare.hpp"
 #include "topology/symplectic.hpp"
+#include "period_helpers.hpp"
 
 using namespace pm;
+using namespace pm::test;
 
 namespace {
 constexpr double pi = std::numbers::pi;
-
-ComplexMatrix<double> omega_of(const Surface& s) {
-  std::vector<double> l = s.squared_lengths_double();
-  for (double& x : l) x = std::sqrt(x);
-  SymplecticBasis basis = compute_symplectic_basis(s.complex, l);
-  auto r = compute_period_matrices<double>(s.complex, squared_lengths<double>(s), basis.dual_cochains);
-  auto o = r.method("energy").omega;
-  return {o.re, o.im};
-}
 
 ComplexMatrix<double> tau_matrix(std::complex<double> tau) {
   ComplexMatrix<double> m{RealMatrix<double>(1, 1), RealMatrix<double>(1, 1)};
   m.re(0, 0) = tau.real();
   m.im(0, 0) = tau.imag();
   return m;
-}
-
-double distance(const ComplexMatrix<double>& a, const ComplexMatrix<double>& b) {
-  CompareOptions co;
-  co.search_radius = 0.5;
-  auto c = compare_period_matrices<double>(a, b, 0.5, co);
-  REQUIRE(!c.distance_is_lower_bound);
-  CHECK(!c.mirror);
-  return c.distance;
 }
 
 /// |entries| error of `omega` against the exact matrix brought into omega's basis.
@@ -72,7 +56,6 @@ double elliptic_k(double m) {
 /// tau of y^2 = x (x - 1) (x - lambda), 0 < lambda < 1: i K(1 - lambda) / K(lambda).
 std::complex<double> legendre_tau(double lambda) { return {0, elliptic_k(1 - lambda) / elliptic_k(lambda)}; }
 
-double rate(double e0, double e1, long long f0, long long f1) { return std::log(e0 / e1) / (0.5 * std::log(double(f1) / f0)); }
 }  // namespace
 
 TEST_CASE("sphere cover, genus 1: converges to the AGM modulus at order >= 1.9 (clustered points, inf)") {

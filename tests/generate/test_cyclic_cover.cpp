@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "generate/reference_surfaces.hpp"
+#include "sphere_points.hpp"
 #include "surface_metrics.hpp"
 
 using namespace pm;
@@ -15,25 +16,6 @@ using namespace pm::test;
 namespace {
 constexpr double pi = std::numbers::pi;
 using C = std::complex<double>;
-
-std::vector<SpherePoint> points(std::initializer_list<C> xs, bool inf = false) {
-  std::vector<SpherePoint> v;
-  for (C x : xs) v.push_back({x});
-  if (inf) v.push_back({{0, 0}, true});
-  return v;
-}
-
-std::vector<SpherePoint> roots_of_unity(int m) {
-  std::vector<SpherePoint> v;
-  for (int k = 0; k < m; ++k) v.push_back({std::polar(1.0, 2 * pi * k / m)});
-  return v;
-}
-
-double max_angle_defect(const Surface& s) {
-  double m = 0;
-  for (double a : angle_sums(s.complex, s.edge_sq_lengths)) m = std::max(m, std::fabs(a - 2 * pi));
-  return m;
-}
 
 /// Every vertex's corners form one cycle under h -> twin(prev(h)) (the link is a circle).
 bool vertex_links_are_cycles(const Complex& c) {

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "generate/reference_surfaces.hpp"
+#include "sphere_points.hpp"
 #include "surface_metrics.hpp"
 
 using namespace pm;
@@ -16,18 +17,6 @@ namespace {
 constexpr double pi = std::numbers::pi;
 using C = std::complex<double>;
 
-std::vector<SpherePoint> points(std::initializer_list<C> xs, bool inf = false) {
-  std::vector<SpherePoint> v;
-  for (C x : xs) v.push_back({x});
-  if (inf) v.push_back({{0, 0}, true});
-  return v;
-}
-
-double max_angle_defect(const Surface& s) {
-  double m = 0;
-  for (double a : angle_sums(s.complex, s.edge_sq_lengths)) m = std::max(m, std::fabs(a - 2 * pi));
-  return m;
-}
 }  // namespace
 
 TEST_CASE("sphere cover: genus from the branch points (inf added or listed), nested counts") {
