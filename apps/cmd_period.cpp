@@ -13,7 +13,7 @@ namespace {
 
 const std::vector<std::string> kPeriodFlags = {
     "--json", "--intrinsic-delaunay", "--no-double", "--triangulate", "--punch-euclidean", "--quiet",
-    "--exact-input", "--verify", "--certify", "--no-error-estimate", "--deterministic"};
+    "--exact-input", "--verify", "--certify", "--no-error-estimate", "--deterministic", "--graded"};
 const std::vector<std::string> kPeriodValued = {
     "--method", "--precision", "--solver", "--cycles", "--dump", "--punch", "--punch-radius", "--root",
     "--digits", "--threads", "--subdivide", "--weld-tolerance"};
@@ -53,8 +53,9 @@ int cmd_period(int argc, char** argv) {
   std::vector<Surface> surfaces = load_input(a, a.positional[0], false);
   const int subdivide = a.small_integer("--subdivide", 0);  // midpoint subdivision keeps the polyhedral metric
   if (subdivide < 0 || subdivide > 6) throw Error(ErrorCode::usage, "--subdivide must be in [0, 6]");
+  if (a.has("--graded") && subdivide == 0) throw Error(ErrorCode::usage, "--graded needs --subdivide K");
   for (auto& s : surfaces)
-    for (int k = 0; k < subdivide; ++k) s = midpoint_subdivide(s);
+    for (int k = 0; k < subdivide; ++k) s = a.has("--graded") ? graded_subdivide(s) : midpoint_subdivide(s);
   return run_period(a, surfaces, a.positional[0]);
 }
 

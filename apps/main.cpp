@@ -40,6 +40,8 @@ period options:
   --digits N                  digits printed in exact mode (default 40)
   --verify                    recompute at twice the bits and report the agreeing digits
   --certify                   rigorous interval enclosure of diag Im Omega of the polyhedral surface
+  --subdivide K [--graded]    K midpoint subdivisions first (same polyhedral surface); --graded splits
+                              edges at cone points above 2 pi closer to the cone (same face count)
   --no-error-estimate         skip the residual-based estimate of the correct digits
   --solver S                  auto | direct | cholmod | refine | cg ; default auto
   --intrinsic-delaunay        flip to the intrinsic Delaunay triangulation first

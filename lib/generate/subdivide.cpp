@@ -2,16 +2,30 @@
 #include "generate/subdivide.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "core/error.hpp"
 
 namespace pm {
 
-Surface midpoint_subdivide(const Surface& s) {
+namespace {
+
+/// The corner angle opposite the side of squared length c2 in a triangle with the other squared
+/// sides a2, b2 (law of cosines, clamped).
+double corner_angle(double a2, double b2, double c2) {
+  const double cosine = (a2 + b2 - c2) / (2 * std::sqrt(a2 * b2));
+  return std::acos(std::clamp(cosine, -1.0, 1.0));
+}
+
+/// Splits every edge e at the fraction t[e] from its tail (t = 1/2: midpoint subdivision).
+Surface subdivide_at(const Surface& s, const std::vector<double>& t) {
   const Complex& c = s.complex;
   const int F = c.num_faces(), V = c.num_vertices, E = c.num_edges();
-  if (!c.orientable) throw Error(ErrorCode::non_orientable, "midpoint_subdivide needs an oriented surface");
-  if (12LL * F > (1LL << 30)) throw Error(ErrorCode::usage, "midpoint_subdivide: the result would be too large");
+  if (!c.orientable) throw Error(ErrorCode::non_orientable, "subdivision needs an oriented surface");
+  if (12LL * F > (1LL << 30)) throw Error(ErrorCode::usage, "subdivision: the result would be too large");
+  // The split of half-edge h as a fraction from its own tail.
+  auto split = [&](int h) { return h == c.edge_halfedge[c.he_edge[h]] ? t[c.he_edge[h]] : 1 - t[c.he_edge[h]]; };
   Complex n;
   n.num_vertices = V + E;
   n.he_vertex.assign(12 * F, -1);
@@ -56,12 +70,37 @@ Surface midpoint_subdivide(const Surface& s) {
     if (n.he_twin[g] >= 0) n.he_edge[n.he_twin[g]] = e;
     if (intrinsic) {
       int f = g / 3 / 4, piece = (g / 3) % 4, k = g % 3;
+      const int h0 = 3 * f;
+      const bool midpoints = split(h0) == 0.5 && split(h0 + 1) == 0.5 && split(h0 + 2) == 0.5;
       double sq;
-      if (piece == 3) sq = old_sq[c.he_edge[3 * f + (k + 2) % 3]];  // m_k -> m_{k+1} parallels the side opposite
-      else if (k == 1) sq = old_sq[c.he_edge[3 * f + (piece + 1) % 3]];
-      else if (k == 0) sq = old_sq[c.he_edge[3 * f + piece]];
-      else sq = old_sq[c.he_edge[3 * f + (piece + 2) % 3]];
-      out.edge_sq_lengths.push_back(sq / 4);
+      if (midpoints) {  // exact: halves and midsegments, l^2 / 4
+        if (piece == 3) sq = old_sq[c.he_edge[3 * f + (k + 2) % 3]];  // m_k -> m_{k+1} parallels the side opposite
+        else if (k == 1) sq = old_sq[c.he_edge[3 * f + (piece + 1) % 3]];
+        else if (k == 0) sq = old_sq[c.he_edge[3 * f + piece]];
+        else sq = old_sq[c.he_edge[3 * f + (piece + 2) % 3]];
+        sq /= 4;
+      } else {
+        // Lay the old face out in the plane: v_0 = 0, v_1 on the x axis; m_i on side v_i v_{i+1}.
+        const double l01 = old_sq[c.he_edge[h0]], l12 = old_sq[c.he_edge[h0 + 1]], l20 = old_sq[c.he_edge[h0 + 2]];
+        const double a = std::sqrt(l01);
+        const double x2 = (l01 + l20 - l12) / (2 * a), y2 = std::sqrt(std::max(0.0, l20 - x2 * x2));
+        const std::array<std::array<double, 2>, 3> v{{{0, 0}, {a, 0}, {x2, y2}}};
+        std::array<std::array<double, 2>, 3> m;
+        for (int i = 0; i < 3; ++i) {
+          const double si = split(h0 + i);
+          const auto& p = v[i];
+          const auto& q = v[(i + 1) % 3];
+          m[i] = {p[0] + si * (q[0] - p[0]), p[1] + si * (q[1] - p[1])};
+        }
+        // Slots of the new face: corner i is (v_i, m_i, m_{i-1}), the middle one (m_0, m_1, m_2).
+        const int prev = (piece + 2) % 3;
+        const std::array<std::array<double, 2>, 3> slot =
+            piece == 3 ? m : std::array<std::array<double, 2>, 3>{v[piece], m[piece], m[prev]};
+        const auto& p = slot[k];
+        const auto& q = slot[(k + 1) % 3];
+        sq = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]);
+      }
+      out.edge_sq_lengths.push_back(sq);
     }
   }
   n.check_invariants();
@@ -70,7 +109,11 @@ Surface midpoint_subdivide(const Surface& s) {
     for (int e = 0; e < E; ++e) {
       const auto& p = s.positions[c.edge_tail(e)];
       const auto& q = s.positions[c.edge_head(e)];
-      out.positions.push_back({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2});
+      const double te = t[e];
+      if (te == 0.5)
+        out.positions.push_back({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2});
+      else
+        out.positions.push_back({p[0] + te * (q[0] - p[0]), p[1] + te * (q[1] - p[1]), p[2] + te * (q[2] - p[2])});
     }
   }
   out.complex = std::move(n);
@@ -83,6 +126,51 @@ Surface midpoint_subdivide(const Surface& s) {
   for (int f = 0; f < 4 * F; ++f) out.input_face[f] = f / 4 < (int)s.input_face.size() ? s.input_face[f / 4] : f / 4;
   out.notes = s.notes;
   return out;
+}
+
+}  // namespace
+
+std::vector<double> vertex_angle_sums(const Surface& s) {
+  const Complex& c = s.complex;
+  const std::vector<double> sq = s.squared_lengths_double();
+  std::vector<double> theta(c.num_vertices, 0.0);
+  for (int f = 0; f < c.num_faces(); ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int h = 3 * f + i;  // corner at the tail of h, between h and the previous side
+      const double a2 = sq[c.he_edge[h]], b2 = sq[c.he_edge[3 * f + (i + 2) % 3]], o2 = sq[c.he_edge[3 * f + (i + 1) % 3]];
+      theta[c.he_vertex[h]] += corner_angle(a2, b2, o2);
+    }
+  return theta;
+}
+
+Surface midpoint_subdivide(const Surface& s) {
+  return subdivide_at(s, std::vector<double>(s.complex.num_edges(), 0.5));
+}
+
+double graded_split_ratio(double effective_angle) {
+  constexpr double kTwoPi = 6.283185307179586;
+  if (!(effective_angle > kTwoPi * (1 + 1e-9))) return 0.5;
+  return std::max(0.25, std::exp2(-effective_angle / kTwoPi));
+}
+
+Surface graded_subdivide(const Surface& s) {
+  const Complex& c = s.complex;
+  std::vector<double> theta = vertex_angle_sums(s);
+  std::vector<char> on_boundary(c.num_vertices, 0);
+  for (int h = 0; h < c.num_halfedges(); ++h)
+    if (c.he_twin[h] < 0) on_boundary[c.he_vertex[h]] = on_boundary[c.he_vertex[3 * (h / 3) + (h % 3 + 1) % 3]] = 1;
+  // r_v = mu_v / (1 - mu_v): 1 at regular vertices; the new vertex divides edge uw as r_u : r_w.
+  std::vector<double> r(c.num_vertices);
+  for (int v = 0; v < c.num_vertices; ++v) {
+    const double mu = graded_split_ratio(on_boundary[v] ? 2 * theta[v] : theta[v]);
+    r[v] = mu / (1 - mu);
+  }
+  std::vector<double> t(c.num_edges());
+  for (int e = 0; e < c.num_edges(); ++e) {
+    const double ru = r[c.edge_tail(e)], rw = r[c.edge_head(e)];
+    t[e] = ru == rw ? 0.5 : ru / (ru + rw);
+  }
+  return subdivide_at(s, t);
 }
 
 }  // namespace pm

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "json/json.hpp"
+#include <periodmatrix/periodmatrix.hpp>
 #include "extrapolate/extrapolate.hpp"
 #include "generate/reference_surfaces.hpp"
 #include "generate/subdivide.hpp"
@@ -159,4 +160,97 @@ TEST_CASE("midpoint subdivision keeps the polyhedral metric: flat tori stay exac
   double d = distance(omega_of(g), omega_of(g1));
   CHECK(d > 0);
   CHECK(d < distance(omega_of(g), tau_matrix({0, 1 / std::sqrt(3.0)})));
+}
+
+namespace {
+/// The same surface given by its edge lengths only (no positions).
+Surface intrinsic_copy(const Surface& s) {
+  Surface t;
+  t.complex = s.complex;
+  t.edge_sq_lengths = s.squared_lengths_double();
+  t.input_vertex = s.input_vertex;
+  t.input_face = s.input_face;
+  return t;
+}
+}  // namespace
+
+TEST_CASE("graded subdivision: midpoint subdivision where no cone exceeds 2 pi, the polyhedral metric kept, cones graded by mu") {
+  // No vertex above 2 pi (flat torus): bit for bit midpoint subdivision.
+  Surface t = flat_torus(0.3, 1.1, 3, 4, {0.1, 7, DiagonalPattern::random});
+  Surface a = graded_subdivide(t), b = midpoint_subdivide(t);
+  CHECK(a.positions == b.positions);
+  CHECK(a.complex.he_vertex == b.complex.he_vertex);
+  CHECK(graded_split_ratio(2 * pi) == 0.5);
+  CHECK(graded_split_ratio(3 * pi) == doctest::Approx(std::exp2(-1.5)));
+  CHECK(graded_split_ratio(20 * pi) == 0.25);
+  // The embedded genus-2 slab has saddle vertices above 2 pi: embedded and intrinsic gradings
+  // give the same lengths (the metric is kept: new vertices lie on flat edges), old vertices keep
+  // their angle sums, new ones have 2 pi.
+  Surface g = genus_surface(2, 4);
+  const std::vector<double> theta = vertex_angle_sums(g);
+  int cones = 0, cone = -1;
+  for (int v = 0; v < g.complex.num_vertices; ++v)
+    if (theta[v] > 2 * pi * (1 + 1e-6)) ++cones, cone = (cone < 0 || theta[v] > theta[cone]) ? v : cone;
+  REQUIRE(cones > 0);
+  Surface ge = graded_subdivide(graded_subdivide(g));
+  Surface gi = graded_subdivide(graded_subdivide(intrinsic_copy(g)));
+  const std::vector<double> le = ge.squared_lengths_double(), li = gi.squared_lengths_double();
+  REQUIRE(le.size() == li.size());
+  for (std::size_t e = 0; e < le.size(); ++e) CHECK(li[e] == doctest::Approx(le[e]).epsilon(1e-9));
+  const std::vector<double> theta2 = vertex_angle_sums(gi);
+  for (int v = 0; v < g.complex.num_vertices; ++v) CHECK(theta2[v] == doctest::Approx(theta[v]).epsilon(1e-9));
+  for (int v = g.complex.num_vertices; v < gi.complex.num_vertices; ++v) CHECK(theta2[v] == doctest::Approx(2 * pi).epsilon(1e-9));
+  // Next to the largest cone, an edge to a regular (new) vertex is split at mu from the cone.
+  Surface g1 = graded_subdivide(g);
+  Surface g2 = graded_subdivide(g1);
+  const double mu = graded_split_ratio(theta[cone]);
+  CHECK(mu < 0.5);
+  const Complex& c1 = g1.complex;
+  int checked = 0;
+  for (int e = 0; e < c1.num_edges(); ++e) {
+    const int u = c1.edge_tail(e), w = c1.edge_head(e);
+    if ((u != cone && w != cone) || std::max(u, w) < g.complex.num_vertices) continue;
+    // new vertex V1 + e of g2 divides the edge (cone, new vertex) in mu : 1 - mu
+    const auto& p = g1.positions[u == cone ? u : w];
+    const auto& q = g1.positions[u == cone ? w : u];
+    const auto& m = g2.positions[c1.num_vertices + e];
+    const double full = std::sqrt(std::pow(q[0] - p[0], 2) + std::pow(q[1] - p[1], 2) + std::pow(q[2] - p[2], 2));
+    const double part = std::sqrt(std::pow(m[0] - p[0], 2) + std::pow(m[1] - p[1], 2) + std::pow(m[2] - p[2], 2));
+    CHECK(part / full == doctest::Approx(mu).epsilon(1e-9));
+    ++checked;
+  }
+  CHECK(checked >= 3);
+}
+
+TEST_CASE("graded subdivision: the certified enclosures of Im Omega are nested and narrow faster than under midpoint subdivision") {
+  // A genus-2 slab whose saddle cones exceed 2 pi: rigorous enclosures of diag Im Omega of the
+  // polyhedral surface at K = 0, 1, 2 graded levels lie inside each other, and at K = 2 the
+  // graded mesh (same face count) encloses the entries with the largest width at K = 0 at least
+  // as tightly as the midpoint one.
+  Surface g = genus_surface(2, 4);
+  AnalysisOptions o;
+  o.certify = true;
+  o.error_estimate = false;
+  auto widths = [&](const Surface& s) {
+    Analysis a = analyze(s, o);
+    REQUIRE(a.certificate);
+    std::vector<std::pair<double, double>> iv;
+    for (const auto& [lo, hi] : a.certificate->im_diagonal) iv.push_back({std::stod(lo), std::stod(hi)});
+    return iv;
+  };
+  const auto k0 = widths(g), k1 = widths(graded_subdivide(g));
+  const Surface graded2 = graded_subdivide(graded_subdivide(g));
+  const auto k2 = widths(graded2), m2 = widths(midpoint_subdivide(midpoint_subdivide(g)));
+  REQUIRE(k0.size() == 2);
+  double graded_sum = 0, midpoint_sum = 0;
+  for (std::size_t i = 0; i < k0.size(); ++i) {
+    CHECK(k1[i].first >= k0[i].first);
+    CHECK(k1[i].second <= k0[i].second);
+    CHECK(k2[i].first >= k1[i].first);
+    CHECK(k2[i].second <= k1[i].second);
+    graded_sum += k2[i].second - k2[i].first;
+    midpoint_sum += m2[i].second - m2[i].first;
+  }
+  MESSAGE("K = 2 total width: graded " << graded_sum << ", midpoint " << midpoint_sum);
+  CHECK(graded_sum <= midpoint_sum);
 }
