@@ -552,6 +552,19 @@ TEST_CASE("orderings: every fill-reducing ordering of the double factor solves t
   }
 }
 
+namespace {
+/// Symmetric adjacency lists (start[v] .. start[v+1) of adj) of an undirected edge list.
+std::pair<std::vector<int>, std::vector<int>> adjacency_lists(int n, const std::vector<std::array<int, 2>>& edges) {
+  std::vector<int> start(n + 1, 0), adj;
+  for (auto [u, v] : edges) ++start[u + 1], ++start[v + 1];
+  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+  adj.resize(start[n]);
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (auto [u, v] : edges) adj[next[u]++] = v, adj[next[v]++] = u;
+  return {start, adj};
+}
+}  // namespace
+
 TEST_CASE("orderings: BFS nested dissection returns a permutation, components included") {
   // Two grids (30x20 and 7x5) side by side, not connected: every vertex exactly once.
   std::vector<std::array<int, 2>> edges;
@@ -566,12 +579,7 @@ TEST_CASE("orderings: BFS nested dissection returns a permutation, components in
   grid(0, 30, 20);
   grid(600, 7, 5);
   const int n = 635;
-  std::vector<int> start(n + 1, 0), adj;
-  for (auto [u, v] : edges) ++start[u + 1], ++start[v + 1];
-  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
-  adj.resize(start[n]);
-  std::vector<int> next(start.begin(), start.end() - 1);
-  for (auto [u, v] : edges) adj[next[u]++] = v, adj[next[v]++] = u;
+  const auto [start, adj] = adjacency_lists(n, edges);
   for (int leaf : {1, 8, 64}) {
     std::vector<int> order = bfs_nested_dissection(n, start, adj, leaf);
     REQUIRE(order.size() == static_cast<std::size_t>(n));
@@ -618,12 +626,7 @@ TEST_CASE("orderings: BFS nested dissection fills far less than the natural orde
       if (j + 1 < ny) edges.push_back({v, v + 1});
       if (i + 1 < nx && j + 1 < ny) edges.push_back({v, v + ny + 1});  // triangulated
     }
-  std::vector<int> start(n + 1, 0), adj;
-  for (auto [u, v] : edges) ++start[u + 1], ++start[v + 1];
-  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
-  adj.resize(start[n]);
-  std::vector<int> next(start.begin(), start.end() - 1);
-  for (auto [u, v] : edges) adj[next[u]++] = v, adj[next[v]++] = u;
+  const auto [start, adj] = adjacency_lists(n, edges);
   std::vector<int> natural(n);
   for (int v = 0; v < n; ++v) natural[v] = v;
   const std::vector<int> nd = bfs_nested_dissection(n, start, adj);
