@@ -43,11 +43,14 @@ void print_matrix(const char* name, const RealMatrix<Mpfr>& x, int digits) {
 }  // namespace
 
 int cmd_extrapolate(int argc, char** argv) {
-  CmdArgs a = parse_cmd_args(argc, argv, {"--json", "--quiet"}, {"--precision", "--orders", "--subdivide", "--max-terms"});
+  CmdArgs a = parse_cmd_args(argc, argv, {"--json", "--quiet", "--graded"}, {"--precision", "--orders", "--subdivide", "--max-terms"});
   if (a.positional.empty()) throw Error(ErrorCode::usage, "extrapolate MESH1 MESH2 ... [--json] [--precision P] [--orders 2,4,6] [--subdivide K]");
   const std::string precision = a.get("--precision", "double");
   const long long subdivide = a.integer("--subdivide", 0);
   if (subdivide < 0 || subdivide > 6) throw Error(ErrorCode::usage, "--subdivide must be in [0, 6]");
+  if (a.has("--graded") && subdivide == 0) throw Error(ErrorCode::usage, "--graded needs --subdivide K");
+  // Midpoint or graded subdivision: either keeps the polyhedral surface (proofs/extrapolation.md §5).
+  auto subdivided = [&](const Surface& s) { return a.has("--graded") ? graded_subdivide(s) : midpoint_subdivide(s); };
   ExtrapolationOptions options;
   options.orders = a.numbers("--orders");
   options.max_terms = (int)a.integer("--max-terms", 3);
@@ -61,10 +64,10 @@ int cmd_extrapolate(int argc, char** argv) {
     if (a.positional.size() == 1) {
       inputs.push_back({path, comps[0]});
       for (long long k = 1; k <= subdivide; ++k)
-        inputs.push_back({path + " (subdivided " + std::to_string(k) + "x)", midpoint_subdivide(inputs.back().second)});
+        inputs.push_back({path + " (subdivided " + std::to_string(k) + "x)", subdivided(inputs.back().second)});
     } else {
       Surface s = comps[0];
-      for (long long k = 1; k <= subdivide; ++k) s = midpoint_subdivide(s);
+      for (long long k = 1; k <= subdivide; ++k) s = subdivided(s);
       inputs.push_back({subdivide ? path + " (subdivided " + std::to_string(subdivide) + "x)" : path, std::move(s)});
     }
   }

@@ -28,7 +28,7 @@ const char* kUsage = R"(usage:
   periodmatrix validate MESH                     list every problem of MESH (exit status of the first)
   periodmatrix compare A B [--tol T] [--json]    are two period matrices Sp(2g,Z)-equivalent?
   periodmatrix generate KIND [params] -o FILE    write a reference surface (see README)
-  periodmatrix extrapolate MESH1 MESH2 ... [--json] [--orders 2,4,6] [--subdivide K]   limit h -> 0
+  periodmatrix extrapolate MESH1 MESH2 ... [--json] [--orders 2,4,6] [--subdivide K [--graded]]   limit h -> 0
   periodmatrix reference --check [--file F] [--max-faces N]   check the published reference table
   periodmatrix study MESH [--precisions 24,53,..] [--levels K] --out DIR   rounding vs discretisation error
 

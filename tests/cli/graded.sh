@@ -9,6 +9,17 @@ expect_status gen 0 || finish
 run bare period "$WORK/g2.off" --graded --quiet
 expect_status bare "$(code_of usage)" && grep -q -- "--graded needs --subdivide" "$WORK/bare.err" \
   && pass "--graded without --subdivide: usage error" || fail "--graded without --subdivide"
+run xbare extrapolate "$WORK/g2.off" --graded --json
+expect_status xbare "$(code_of usage)" && pass "extrapolate --graded without --subdivide: usage error" || fail "extrapolate --graded"
+run xg extrapolate "$WORK/g2.off" --subdivide 2 --graded --json
+if expect_status xg 0; then
+  "$PY" - "$WORK/xg.out" <<'PY' && pass "extrapolate --subdivide 2 --graded: levels F, 4F, 16F" || fail "extrapolate graded levels"
+import json, sys
+d = json.load(open(sys.argv[1]))
+f = [l["faces"] for l in d["levels"]]
+assert f == [f[0], 4 * f[0], 16 * f[0]], f
+PY
+fi
 run k0 period "$WORK/g2.off" --certify --json --quiet
 run k1 period "$WORK/g2.off" --subdivide 1 --graded --certify --json --quiet
 if expect_status k0 0 && expect_status k1 0; then
