@@ -93,7 +93,8 @@ int dispatch(int argc, char** argv) {
 /// process re-executes itself once with it (one exec, about a millisecond). It changes the page
 /// faults of the large arrays (one per 2 MiB instead of one per 4 KiB), never a result.
 /// Skipped when GLIBC_TUNABLES is already set (the user's choice wins) or PERIODMATRIX_NO_HUGEPAGES
-/// is set. Measured in bench/RESULTS.md, "Period at 1.66M faces: huge pages".
+/// is set. Measured in bench/RESULTS.md, "Period at 1.66M faces: huge pages". The same exec sets
+/// OPENBLAS_THREAD_TIMEOUT=4 unless set (bench/RESULTS.md, "256 bits against double, session 5").
 void reexec_with_huge_page_malloc(char** argv) {
 #if defined(__linux__) && defined(__GLIBC__)
   if (std::getenv("GLIBC_TUNABLES") || std::getenv("PERIODMATRIX_NO_HUGEPAGES")) return;
@@ -101,6 +102,7 @@ void reexec_with_huge_page_malloc(char** argv) {
   std::string line;
   if (!std::getline(mode, line) || line.find("[madvise]") == std::string::npos) return;
   if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 0) != 0) return;
+  setenv("OPENBLAS_THREAD_TIMEOUT", "4", 0);  // idle BLAS workers sleep at once instead of spinning
   execv("/proc/self/exe", argv);
   unsetenv("GLIBC_TUNABLES");  // exec failed: go on without it
 #else

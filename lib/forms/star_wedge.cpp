@@ -34,6 +34,7 @@ Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> star_wedge_matrix_mpfr(
       // rounded product or sum only changes sign (RNDN is symmetric), so the bits are those of the
       // signed values, without copying them.
       const Mpfr* l[3];
+      mpfr_srcptr m_ptr[3][3];
       int sign[3], edge[3];
       for (int i = 0; i < 3; ++i) {
         const int h = 3 * f + i;
@@ -41,27 +42,30 @@ Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> star_wedge_matrix_mpfr(
         sign[i] = complex.sign(h);
         l[i] = &geometry.sq_length[edge[i]];
       }
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
+      // M is symmetric bit for bit (l_i + l_j = l_j + l_i exactly rounded; the sign s_i s_j is
+      // symmetric), so only the upper triangle is computed (m[j][i] points to it): 3 additions and 3
+      // subtractions fewer per face.
+      for (int i = 0; i < 3; ++i) {
+        m_ptr[i][i] = M[i][i].backend().data();
+        mpfr_mul_si(M[i][i].backend().data(), l[i]->backend().data(), corrected ? 2 : -4, MPFR_RNDN);
+        for (int j = i + 1; j < 3; ++j) {
           mpfr_ptr m = M[i][j].backend().data();
-          if (i == j) {
-            mpfr_mul_si(m, l[i]->backend().data(), corrected ? 2 : -4, MPFR_RNDN);
-          } else {
-            const int k = 3 - i - j;
-            mpfr_add(m, l[i]->backend().data(), l[j]->backend().data(), MPFR_RNDN);
-            mpfr_sub(m, m, l[k]->backend().data(), MPFR_RNDN);
-            if (sign[i] != sign[j]) mpfr_neg(m, m, MPFR_RNDN);
-          }
+          const int k = 3 - i - j;
+          mpfr_add(m, l[i]->backend().data(), l[j]->backend().data(), MPFR_RNDN);
+          mpfr_sub(m, m, l[k]->backend().data(), MPFR_RNDN);
+          if (sign[i] != sign[j]) mpfr_neg(m, m, MPFR_RNDN);
+          m_ptr[i][j] = m_ptr[j][i] = m;
         }
+      }
       mpfr_mul_si(inv.backend().data(), geometry.area[f].backend().data(), corrected ? 8 : 24, MPFR_RNDN);
       mpfr_ui_div(inv.backend().data(), 1, inv.backend().data(), MPFR_RNDN);
       auto h = [&](int k, int i) -> mpfr_srcptr { return forms(edge[i], k).backend().data(); };
       for (int k = 0; k < K; ++k)
         for (int i = 0; i < 3; ++i) {
           mpfr_ptr g = gv[3 * k + i].backend().data();  // = s_i (M v_k)_i
-          mpfr_mul(g, M[i][0].backend().data(), h(k, 0), MPFR_RNDN);
-          mpfr_fma(g, M[i][1].backend().data(), h(k, 1), g, MPFR_RNDN);
-          mpfr_fma(g, M[i][2].backend().data(), h(k, 2), g, MPFR_RNDN);
+          mpfr_mul(g, m_ptr[i][0], h(k, 0), MPFR_RNDN);
+          mpfr_fma(g, m_ptr[i][1], h(k, 1), g, MPFR_RNDN);
+          mpfr_fma(g, m_ptr[i][2], h(k, 2), g, MPFR_RNDN);
         }
       for (int k = 0; k < K; ++k)
         for (int m = k; m < K; ++m) {
