@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include <sstream>
 
 #include "doubling/punch.hpp"
+#include "solve/threads.hpp"
 
 namespace pm::cli {
 
@@ -26,6 +29,7 @@ using Clock = std::chrono::steady_clock;
 class Progress {
  public:
   void stage(const std::string& prefix, std::string_view name, double seconds) {
+    std::lock_guard<std::mutex> lock(mutex_);  // components may run in parallel
     const double at = std::chrono::duration<double>(Clock::now() - start_).count();
     char buf[64];
     std::snprintf(buf, sizeof buf, " %.2f s (at %.1f s)\n", seconds, at);
@@ -39,6 +43,7 @@ class Progress {
   std::vector<StageTime> load_stages;  ///< "read" and "validate" of the last load_input
 
  private:
+  std::mutex mutex_;
   Clock::time_point start_ = Clock::now();
   double after_ = [] {
     const char* env = std::getenv("PERIODMATRIX_PROGRESS_AFTER");
@@ -137,13 +142,23 @@ AnalysisOptions analysis_options(const CmdArgs& a, std::size_t components, const
 }
 
 std::vector<Analysis> analyze_all(const CmdArgs& a, const std::vector<Surface>& surfaces, const AnalysisOptions& options) {
-  std::vector<Analysis> out;
   const bool quiet = a.has("--quiet");
-  for (size_t i = 0; i < surfaces.size(); ++i) {
+  Progress& pr = progress();
+  const int n = static_cast<int>(surfaces.size());
+  // Several components: up to `threads` of them at once, each on one thread. The BLAS is set to
+  // one thread before they start, so no analysis changes the process-wide BLAS count under
+  // another, and every component gets the bits of a --threads 1 run whatever the thread count.
+  SolverOptions so;
+  so.threads = options.threads;
+  const int workers = n > 1 ? std::min(resolved_threads(so), n) : 1;
+  std::optional<BlasThreadScope> pinned;
+  if (workers > 1) pinned.emplace(1);
+  std::vector<std::optional<Analysis>> results(n);
+  parallel_for(n, workers, [&](int i) {
     AnalysisOptions o = options;
-    Progress& pr = progress();
+    if (workers > 1) o.threads = 1;
     if (!quiet) {
-      const std::string prefix = surfaces.size() > 1 ? "component " + std::to_string(i) + ": " : "";
+      const std::string prefix = n > 1 ? "component " + std::to_string(i) + ": " : "";
       auto last = std::make_shared<double>(0.0);  // analyze() reports times since it began
       o.progress = [&pr, prefix, last](std::string_view stage, double since_start) {
         pr.stage(prefix, stage, since_start - *last);
@@ -151,18 +166,21 @@ std::vector<Analysis> analyze_all(const CmdArgs& a, const std::vector<Surface>& 
       };
     }
     Analysis r = analyze(surfaces[i], o);
-    // The file's loading comes first in every component's timings (shared by all components).
-    r.timings.stages.insert(r.timings.stages.begin(), pr.load_stages.begin(), pr.load_stages.end());
-    r.timings.load_s = 0;
-    for (const StageTime& st : pr.load_stages) r.timings.load_s += st.seconds;
     if (!r.orientable)
       throw Error(ErrorCode::non_orientable,
                   "a non-orientable surface is not a Riemann surface and has no period matrix "
                   "(`periodmatrix topology` reports its homology)",
                   ErrorElement::component(static_cast<std::int64_t>(i)));
-    r.component = static_cast<int>(i);
-    out.push_back(std::move(r));
-  }
+    r.component = i;
+    // The file's loading comes first in every component's timings (shared by all components).
+    r.timings.stages.insert(r.timings.stages.begin(), pr.load_stages.begin(), pr.load_stages.end());
+    r.timings.load_s = 0;
+    for (const StageTime& st : pr.load_stages) r.timings.load_s += st.seconds;
+    results[i] = std::move(r);
+  });
+  std::vector<Analysis> out;
+  out.reserve(n);
+  for (auto& r : results) out.push_back(std::move(*r));
   return out;
 }
 

@@ -20,7 +20,9 @@ std::vector<std::vector<std::int64_t>> read_cycles_file(const std::string& path)
 /// The AnalysisOptions of `period` (--precision, --solver, --cycles, --threads, ...), with a
 /// stderr progress line per stage once a component has run for 2 s (unless --quiet).
 AnalysisOptions analysis_options(const CmdArgs& a, std::size_t components, const std::string& input_name);
-/// analyze() on every component; a non-orientable one is Error(non_orientable).
+/// analyze() on every component; a non-orientable one is Error(non_orientable). Several
+/// components run in parallel (up to --threads of them), each on one thread with the BLAS pinned
+/// to one: the same bits as --threads 1, whatever the thread count.
 std::vector<Analysis> analyze_all(const CmdArgs& a, const std::vector<Surface>& surfaces, const AnalysisOptions& options);
 
 /// Human-readable reports from the typed results.

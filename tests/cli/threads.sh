@@ -38,4 +38,41 @@ assert max(abs(x - y) for x, y in zip(a, b)) <= 10.0 ** (-digits) * scale, (digi
 assert c["d1"]["period_matrix"] == c["d2"]["period_matrix"], (c["d1"]["period_matrix"], c["d2"]["period_matrix"])
 assert c["d1"]["methods"] == c["d2"]["methods"]
 PY
+# Several components run in parallel, one thread each: the same bits for --threads 1 and 2.
+"$PY" - "$WORK/g2.off" "$WORK/two.off" <<'PY'
+import sys
+src = open(sys.argv[1]).read().split()
+assert src[0] == "OFF"
+nv, nf = int(src[1]), int(src[2])
+verts = [src[4 + 3 * i: 7 + 3 * i] for i in range(nv)]
+faces = []
+k = 4 + 3 * nv
+for _ in range(nf):
+    n = int(src[k]); faces.append([int(x) for x in src[k + 1: k + 1 + n]]); k += 1 + n
+with open(sys.argv[2], "w") as out:
+    out.write(f"OFF\n{2 * nv} {2 * nf} 0\n")
+    for shift in (0.0, 10.0):
+        for x, y, z in verts:
+            out.write(f"{float(x) + shift!r} {y} {z}\n")
+    for off in (0, nv):
+        for f in faces:
+            out.write("3 " + " ".join(str(v + off) for v in f) + "\n")
+PY
+for t in 1 2; do
+  run "two$t" period "$WORK/two.off" --json --quiet --threads "$t"
+  expect_status "two$t" 0 || finish
+done
+"$PY" - "$WORK/two1.out" "$WORK/two2.out" <<'PY' && pass "two components in parallel: same bits for --threads 1 and 2" || fail "components in parallel"
+import json, sys
+a, b = (json.load(open(p))["components"] for p in sys.argv[1:])
+assert len(a) == len(b) == 2
+for x, y in zip(a, b):
+    assert x["period_matrix"] == y["period_matrix"] and x["methods"] == y["methods"]
+    assert y["solver"]["threads"] == 1 and y["solver"]["blas_threads"] == 1
+# a translated copy is the same surface: the same Omega up to rounding
+for part in ("re", "im"):
+    for r0, r1 in zip(a[0]["period_matrix"][part], a[1]["period_matrix"][part]):
+        for u, v in zip(r0, r1):
+            assert abs(float(u) - float(v)) < 1e-9
+PY
 finish
