@@ -365,6 +365,75 @@ TEST_CASE("CompactMpfrArray: values round-trip, and the pool is smaller than Boo
   MESSAGE("CompactMpfrArray at " << mpfr_precision_bits() << " bits: " << b.bytes() / 1000 << " bytes per number");
 }
 
+TEST_CASE("compact_mpfr: fma_nearest gives the bits of mpfr_fma") {
+  // Random operands over a wide exponent range, plus the hard cases of a correctly rounded sum:
+  // near-total cancellation, ties (few-bit operands), a power of two minus a tiny product, a
+  // carry out of an all-ones significand, z = x, zeros, and a precision off the fast path (257).
+  gmp_randstate_t rng;
+  gmp_randinit_default(rng);
+  gmp_randseed_ui(rng, 20261218);
+  for (mpfr_prec_t P : {64, 128, 256, 257, 512}) {
+    mpfr_t x, y, z, expected, got;
+    for (mpfr_ptr v : {x, y, z, expected, got}) mpfr_init2(v, P);
+    long mismatches = 0;
+    const long cases = 40000;
+    for (long i = 0; i < cases; ++i) {
+      mpfr_urandomb(x, rng);
+      mpfr_urandomb(y, rng);
+      mpfr_urandomb(z, rng);
+      if (gmp_urandomm_ui(rng, 2)) mpfr_neg(x, x, MPFR_RNDN);
+      if (gmp_urandomm_ui(rng, 2)) mpfr_neg(z, z, MPFR_RNDN);
+      mpfr_mul_2si(x, x, static_cast<long>(gmp_urandomm_ui(rng, 2 * P + 40)) - P - 20, MPFR_RNDN);
+      switch (gmp_urandomm_ui(rng, 8)) {
+        case 0:  // z = -RN(x y), maybe one ulp off: the sum is the product's rounding error
+          mpfr_mul(z, x, y, MPFR_RNDN);
+          mpfr_neg(z, z, MPFR_RNDN);
+          if (gmp_urandomm_ui(rng, 2)) mpfr_nextabove(z);
+          break;
+        case 1:  // small integers against a power of two: exact ties
+          mpfr_set_ui(x, gmp_urandomm_ui(rng, 1000) + 1, MPFR_RNDN);
+          mpfr_set_ui(y, gmp_urandomm_ui(rng, 1000) + 1, MPFR_RNDN);
+          mpfr_set_ui(z, 1, MPFR_RNDN);
+          mpfr_mul_2si(z, z, static_cast<long>(gmp_urandomm_ui(rng, 2 * P)) - P + 20, MPFR_RNDN);
+          if (gmp_urandomm_ui(rng, 2)) mpfr_neg(z, z, MPFR_RNDN);
+          break;
+        case 2:  // 1 + tiny, 1 - tiny (one binade down)
+          mpfr_set_ui(z, 1, MPFR_RNDN);
+          mpfr_mul_2si(x, x, -static_cast<long>(gmp_urandomm_ui(rng, P + 5)), MPFR_RNDN);
+          break;
+        case 3:  // all-ones significand plus half an ulp or so: the carry out of the rounding
+          mpfr_set_ui(z, 1, MPFR_RNDN);
+          mpfr_nextbelow(z);
+          mpfr_set_ui(x, 1, MPFR_RNDN);
+          mpfr_mul_2si(x, x, -P - static_cast<long>(gmp_urandomm_ui(rng, 3)), MPFR_RNDN);
+          mpfr_set_ui(y, 1, MPFR_RNDN);
+          if (gmp_urandomm_ui(rng, 2)) mpfr_nextabove(y);
+          break;
+        case 4:
+          mpfr_set(z, x, MPFR_RNDN);
+          break;
+        case 5:  // a zero operand
+          mpfr_set_zero(gmp_urandomm_ui(rng, 2) ? y : z, gmp_urandomm_ui(rng, 2) ? 1 : -1);
+          break;
+        default:
+          break;
+      }
+      mpfr_fma(expected, x, y, z, MPFR_RNDN);
+      if (i % 2) {
+        fma_nearest(got, x, y, z);
+      } else {  // r aliasing z, as in the residual loop
+        mpfr_set(got, z, MPFR_RNDN);
+        fma_nearest(got, x, y, got);
+      }
+      if (!mpfr_equal_p(expected, got) && !(mpfr_nan_p(expected) && mpfr_nan_p(got))) ++mismatches;
+      else if (mpfr_signbit(expected) != mpfr_signbit(got)) ++mismatches;
+    }
+    CHECK_MESSAGE(mismatches == 0, "precision " << P);
+    for (mpfr_ptr v : {x, y, z, expected, got}) mpfr_clear(v);
+  }
+  gmp_randclear(rng);
+}
+
 TEST_CASE("CgSolver: the iteration cap is reported as numerical_failure") {
   auto L = bumpy_torus<double>(20, 20);
   SolverOptions o;
