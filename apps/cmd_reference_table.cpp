@@ -96,7 +96,7 @@ std::vector<Entry> table() {
   t.push_back({"cover-legendre-2", "y^2 = x(x - 1)(x - 2), sphere cover, 2000 faces", cover("0,0;1,0;2,0", 2000),
                cover_family("0,0;1,0;2,0", 40000), {}, {"SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g1_legendre_2"}});
   // Cyclic covers (genus 3): y^4 = 1 - x^4 and y^7 = x (x - 1)^2. Orders 2, 3: the Fermat family's
-  // observed orders (1.78 .. 1.98, then 3.00 after eliminating h^2; bench/RESULTS.md); the Klein
+  // observed orders (1.62 .. 1.98, then about 3 after eliminating h^2; bench/RESULTS.md); the Klein
   // quartic's discrete Omega is exact on every mesh (proofs/reference-surfaces.md §9 C5), so its
   // levels differ by rounding only and the orders cannot be estimated from them.
   auto cyclic = [](const std::string& sheets, const std::string& branch, const std::string& exponents, long long faces) {

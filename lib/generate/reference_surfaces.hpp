@@ -217,7 +217,9 @@ int branch_point_count(const std::vector<SpherePoint>& branch_points);
 ///   which needs no coarse edge between two branch points (such an edge's midpoint replaces a
 ///   filler point; Error(usage) if that does not settle it). For n = 2 the subdivision is the
 ///   central projection of hyperelliptic_sphere_cover, so that n = 2, a = 1 reproduces it bit for
-///   bit. Single meshes (subdivisions = 0) do not profit from this: for n >= 3 use a family.
+///   bit. With n >= 3 and at least 12 B filler points, each branch point's coarse neighbours are a
+///   regular hexagon at chordal radius min(0.35 d_k, 1.7 spacing) (large fans: errors ~66x smaller).
+///   Single meshes (subdivisions = 0) do not profit from this: for n >= 3 use a family.
 /// A coarse mesh that cannot resolve clustered branch points gives Error(usage, "give more
 /// --faces") (a triangle violating the triangle inequality), never a wrong mesh.
 /// Derivation: proofs/reference-surfaces.md, "Cyclic covers of the sphere".

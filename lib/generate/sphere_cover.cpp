@@ -364,31 +364,56 @@ Surface cyclic_sphere_cover(const CyclicCurve& input, int coarse_vertices, int s
   }
   if (closest < 1e-6) throw Error(ErrorCode::usage, "branch points too close together after normalisation");
 
-  // Coarse points: branch points, then Fibonacci filler points away from them.
+  // Coarse points: branch points, then Fibonacci filler points away from them. With zeta fans
+  // (n >= 3, S7) each branch point P_k first gets a regular hexagon of coarse points at chordal
+  // radius rho_k = min(0.35 d_k, 1.7 spacing) (d_k: distance to the nearest other branch point), and
+  // the Fibonacci points keep out of the hexagon's Delaunay caps (radius rho_k / cos(pi / 6)), so
+  // the fan at P_k is six large, equal triangles (bench/RESULTS.md: 66x smaller errors than the
+  // Fibonacci neighbourhood at 75k faces).
   std::vector<V3> pts = geo.branch;
   const double spacing = std::sqrt(4 * pi / coarse_vertices);
   std::vector<V3> filler;
   const int needed = coarse_vertices - B;
+  constexpr int kRing = 6;
+  std::vector<double> keep_out(B, 0.6 * spacing);
+  if (zeta_fans && kRing > 0 && needed >= 2 * kRing * B) {
+    for (int k = 0; k < B; ++k) {
+      double d = 2;
+      for (int j = 0; j < B; ++j)
+        if (j != k) d = std::min(d, chord(geo.branch[k], geo.branch[j]));
+      const double rho = std::min(0.35 * d, 1.7 * spacing);
+      const double r = rho / std::sqrt(4 - rho * rho);  // its radius in the chart of P_k
+      for (int j = 0; j < kRing; ++j) filler.push_back(geo.charts[k].point(std::polar(r, 2 * pi * j / kRing)));
+      // The cap through P_k and two neighbouring hexagon points reaches rho / cos(pi / 6) from P_k.
+      keep_out[k] = std::max(keep_out[k], 1.1 * rho / std::cos(pi / kRing));
+    }
+  }
+  const int ring_points = (int)filler.size();
   auto min_branch_distance = [&](V3 p) {
     double d = 2;
     for (auto& q : geo.branch) d = std::min(d, chord(p, q));
     return d;
   };
-  for (int M = std::max(1, needed), tries = 0; tries < 200; ++tries) {
-    filler.clear();
+  auto kept_out = [&](V3 p) {
+    for (int k = 0; k < B; ++k)
+      if (chord(p, geo.branch[k]) < keep_out[k]) return false;
+    return true;
+  };
+  for (int M = std::max(1, needed - ring_points), tries = 0; tries < 200; ++tries) {
+    filler.resize(ring_points);
     const double golden = pi * (3 - std::sqrt(5.0));
     for (int i = 0; i < M; ++i) {
       double z = 1 - (2 * i + 1.0) / M, r = std::sqrt(std::max(0.0, 1 - z * z));
       V3 p{r * std::cos(golden * i), r * std::sin(golden * i), z};
-      if (min_branch_distance(p) >= 0.6 * spacing) filler.push_back(p);
+      if (kept_out(p)) filler.push_back(p);
     }
     if ((int)filler.size() >= needed) break;
     M += std::max(1, needed - (int)filler.size());
   }
-  // Exactly `needed`: drop the points nearest to the branch points (ties: the later one).
+  // Exactly `needed`: drop the Fibonacci points nearest to the branch points (ties: the later one).
   while ((int)filler.size() > needed) {
-    int worst = 0;
-    for (int i = 1; i < (int)filler.size(); ++i)
+    int worst = ring_points;
+    for (int i = ring_points + 1; i < (int)filler.size(); ++i)
       if (min_branch_distance(filler[i]) <= min_branch_distance(filler[worst])) worst = i;
     filler.erase(filler.begin() + worst);
   }

@@ -80,13 +80,16 @@ TEST_CASE("cyclic cover, rigid curves: Klein quartic and y^5 = x (x - 1) agree a
 
 TEST_CASE("cyclic cover: the Fermat quartic two ways (4th roots of unity; 0, 1, -1, inf) converge together at order >= 1.9") {
   // y^4 = 1 - x^4 and y^4 = x (x^2 - 1) are the same curve (C6): their meshes differ, their
-  // discrete period matrices converge to one limit.
+  // discrete period matrices converge to one limit. 40 coarse vertices: Fibonacci neighbourhoods
+  // of the branch points; 80: the hexagon fans of C7.
   const CyclicCurve a = cyclic_curve(roots_of_unity(4), {}, 4), b = cyclic_curve(points({C(0, 0), C(1, 0), C(-1, 0)}), {}, 4);
+  const auto ref = sage("g3_fermat_quartic");
+  for (int coarse : {40, 80}) {
+  CAPTURE(coarse);
   std::vector<double> gap, to_sage;
   std::vector<long long> faces;
-  const auto ref = sage("g3_fermat_quartic");
   for (int K = 1; K <= 3; ++K) {
-    Surface sa = cyclic_sphere_cover(a, 40, K), sb = cyclic_sphere_cover(b, 40, K);
+    Surface sa = cyclic_sphere_cover(a, coarse, K), sb = cyclic_sphere_cover(b, coarse, K);
     auto oa = omega_of(sa);
     faces.push_back(sa.complex.num_faces());
     gap.push_back(distance(oa, omega_of(sb)));
@@ -96,13 +99,14 @@ TEST_CASE("cyclic cover: the Fermat quartic two ways (4th roots of unity; 0, 1, 
   CAPTURE(gap[1]);
   CAPTURE(gap[2]);
   CHECK(rate(gap[1], gap[2], faces[1], faces[2]) >= 1.9);
-  CHECK(gap[2] < 2e-4);
+  CHECK(gap[2] < (coarse == 40 ? 2e-4 : 2e-5));
   if (to_sage.empty()) {
     MESSAGE("skipped the SageMath check: ../shared/reference is absent");
-    return;
+    continue;
   }
   CAPTURE(to_sage[1]);
   CAPTURE(to_sage[2]);
   CHECK(rate(to_sage[1], to_sage[2], faces[1], faces[2]) >= 1.9);
-  CHECK(to_sage[2] < 1.5e-4);  // 19456 faces
+  CHECK(to_sage[2] < (coarse == 40 ? 1.5e-4 : 6e-6));  // 19456 and 39936 faces
+  }
 }

@@ -61,9 +61,10 @@ TEST_CASE("cyclic cover: genus by Riemann-Hurwitz, closed, oriented, manifold, n
     CyclicCurve curve = cyclic_curve(cs.b, cs.a, cs.n);
     REQUIRE((int)curve.points.size() == cs.branch);
     CHECK((cs.n - 1) * (cs.branch - 2) == 2 * cs.genus);  // Riemann-Hurwitz
-    for (int K = 0; K <= 1; ++K) {
-      const int coarse = 3 * cs.branch + 12;
+    // 3 B + 12 coarse vertices: Fibonacci neighbourhoods; 100: the hexagon fans for n >= 3 (C7).
+    for (auto [coarse, K] : {std::pair{3 * cs.branch + 12, 0}, std::pair{3 * cs.branch + 12, 1}, std::pair{100, 1}}) {
       Surface s = cyclic_sphere_cover(curve, coarse, K);
+      CAPTURE(coarse);
       CAPTURE(cs.n);
       CAPTURE(cs.genus);
       CAPTURE(K);
