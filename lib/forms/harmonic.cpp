@@ -113,7 +113,7 @@ DenseMatrixT<T> energy_matrix(const std::vector<T>& weights, const DenseMatrixT<
       for (Eigen::Index e = 0; e < forms.rows(); ++e) {
         mpfr_mul(t, weights[e].backend().data(), forms(e, k).backend().data(), MPFR_RNDN);
         for (Eigen::Index l = k; l < K; ++l)
-          fma_nearest(H(k, l).backend().data(), t, forms(e, l).backend().data(), H(k, l).backend().data());
+          mpfr_fma(H(k, l).backend().data(), t, forms(e, l).backend().data(), H(k, l).backend().data(), MPFR_RNDN);
       }
       mpfr_clear(t);
     });

@@ -3,7 +3,6 @@
 #include <type_traits>
 #include <vector>
 
-#include "solve/compact_mpfr.hpp"
 #include "solve/scalar.hpp"
 #include "solve/threads.hpp"
 
@@ -65,17 +64,17 @@ Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> star_wedge_matrix_mpfr(
         for (int i = 0; i < 3; ++i) {
           mpfr_ptr g = gv[3 * k + i].backend().data();  // = s_i (M v_k)_i
           mpfr_mul(g, m_ptr[i][0], h(k, 0), MPFR_RNDN);
-          fma_nearest(g, m_ptr[i][1], h(k, 1), g);
-          fma_nearest(g, m_ptr[i][2], h(k, 2), g);
+          mpfr_fma(g, m_ptr[i][1], h(k, 1), g, MPFR_RNDN);
+          mpfr_fma(g, m_ptr[i][2], h(k, 2), g, MPFR_RNDN);
         }
       for (int k = 0; k < K; ++k)
         for (int m = k; m < K; ++m) {
           mpfr_ptr tp = t.backend().data();
           mpfr_mul(tp, h(k, 0), gv[3 * m].backend().data(), MPFR_RNDN);
-          fma_nearest(tp, h(k, 1), gv[3 * m + 1].backend().data(), tp);
-          fma_nearest(tp, h(k, 2), gv[3 * m + 2].backend().data(), tp);
+          mpfr_fma(tp, h(k, 1), gv[3 * m + 1].backend().data(), tp, MPFR_RNDN);
+          mpfr_fma(tp, h(k, 2), gv[3 * m + 2].backend().data(), tp, MPFR_RNDN);
           mpfr_ptr sk = S[static_cast<size_t>(k) * K + m].backend().data();
-          fma_nearest(sk, tp, inv.backend().data(), sk);
+          mpfr_fma(sk, tp, inv.backend().data(), sk, MPFR_RNDN);
         }
     }
     (void)prec;

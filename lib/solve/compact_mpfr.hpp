@@ -40,12 +40,4 @@ class CompactMpfrArray {
   std::vector<__mpfr_struct> headers_;  ///< [size] mpfr_t headers pointing into pool_
 };
 
-/// r := x·y + z rounded to nearest once: the bits of mpfr_fma(r, x, y, z, MPFR_RNDN) (r may alias
-/// z), faster when all four have one precision that is a multiple of 64 bits (at most 512) and
-/// x, y, z are regular: the exact product (mpn_mul_n) and z are added exactly in a fixed buffer
-/// and rounded once (ties to even), with no MPFR call and no thread-local state. Every other case
-/// (zeros, a zero sum, exponents beyond 2^40, a sum wider than the buffer) calls mpfr_fma.
-/// proofs/precision.md §8; test "compact_mpfr: fma_nearest gives the bits of mpfr_fma".
-void fma_nearest(mpfr_ptr r, mpfr_srcptr x, mpfr_srcptr y, mpfr_srcptr z);
-
 }  // namespace pm

@@ -119,7 +119,7 @@ void LaplacianOperator<T>::residual(const Vector& b, const Vector& x, Vector& r)
       mpfr_set(ru, b(u).backend().data(), MPFR_RNDN);
       for (int k = row_start_[u]; k < row_start_[u + 1]; ++k) {
         mpfr_sub(t, x(row_nbr_[k]).backend().data(), xu, MPFR_RNDN);
-        fma_nearest(ru, mpfr_weights_.ptr(row_edge_[k]), t, ru);
+        mpfr_fma(ru, mpfr_weights_.ptr(row_edge_[k]), t, ru, MPFR_RNDN);
       }
     }
     mpfr_clear(t);
@@ -157,7 +157,7 @@ void LaplacianOperator<T>::residual(const CompactMpfrArray& b, const CompactMpfr
       mpfr_set(ru, b.ptr(u), MPFR_RNDN);
       for (int k = row_start_[u]; k < row_start_[u + 1]; ++k) {
         mpfr_sub(t, x.ptr(row_nbr_[k]), xu, MPFR_RNDN);
-        fma_nearest(ru, mpfr_weights_.ptr(row_edge_[k]), t, ru);
+        mpfr_fma(ru, mpfr_weights_.ptr(row_edge_[k]), t, ru, MPFR_RNDN);
       }
     }
     mpfr_clear(t);
