@@ -228,4 +228,13 @@ int rank_over_rationals(const DenseIntMatrix& a) { return bareiss(a).first; }
 
 ExactInteger exact_determinant(const IntMatrix& m) { return determinant(DenseIntMatrix::from_int_matrix(m)); }
 
+IntMatrix symplectic_j(int g) {
+  IntMatrix J = IntMatrix::Zero(2 * g, 2 * g);
+  for (int i = 0; i < g; ++i) {
+    J(i, g + i) = 1;
+    J(g + i, i) = -1;
+  }
+  return J;
+}
+
 }  // namespace pm

@@ -133,4 +133,8 @@ int rank_over_rationals(const DenseIntMatrix& a);
 /// Exact determinant of a square IntMatrix (the Bareiss kernel above); Error(usage) if not square.
 ExactInteger exact_determinant(const IntMatrix& m);
 
+/// The standard symplectic matrix J = [[0, I_g], [-I_g, 0]] ([2g×2g]): the intersection matrix of
+/// a canonical basis a_1..a_g, b_1..b_g (proofs/conventions.md), and the form of Sp(2g, Z).
+IntMatrix symplectic_j(int genus);
+
 }  // namespace pm

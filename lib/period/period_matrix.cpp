@@ -318,7 +318,7 @@ PeriodResult<T> compute_period_matrices(const Complex& complex, const std::vecto
                       (x[0] * y[1] - x[1] * y[0]);
         }
     }
-    if (W6 != 6 * symplectic_form(g))
+    if (W6 != 6 * symplectic_j(g))
       throw Error(ErrorCode::bad_cycles,
                   "the dual cochains are not Kronecker dual to a symplectic basis (a; b): their "
                   "wedge matrix is not J = [[0, I], [-I, 0]]");

@@ -16,7 +16,7 @@
 
 #include "core/complex.hpp"
 #include "forms/harmonic.hpp"
-#include "reduce/symplectic.hpp"  // IntMatrix, is_symplectic, symplectic_inverse, symplectic_form
+#include "reduce/symplectic.hpp"  // IntMatrix, is_symplectic, symplectic_inverse, symplectic_j
 
 namespace pm {
 

@@ -39,7 +39,7 @@ std::vector<std::pair<IntMatrix, T>> find_symplectic_matches(const ComplexMatrix
   const int g = omega1.rows(), n = 2 * g;
   if (omega2.rows() != g) throw Error(ErrorCode::usage, "the period matrices have different genera");
   const RealMatrix<T> Q1 = riemann_form(omega1), Q2 = riemann_form(omega2);
-  const IntMatrix J = symplectic_form(g);
+  const IntMatrix J = symplectic_j(g);
   const T eps = (exp_s(radius) - 1) * (T(1) + T(1) / 1024) + 1024 * unit_roundoff<T>();
   // The Lagrangian half (a-cycles 0..g-1 or b-cycles g..2g-1) whose target norms are smaller.
   T max_a = 0, max_b = 0;

@@ -7,15 +7,6 @@
 
 namespace pm {
 
-IntMatrix symplectic_form(int g) {
-  IntMatrix J = IntMatrix::Zero(2 * g, 2 * g);
-  for (int i = 0; i < g; ++i) {
-    J(i, g + i) = 1;
-    J(g + i, i) = -1;
-  }
-  return J;
-}
-
 bool is_symplectic(const IntMatrix& M) {
   if (M.rows() != M.cols() || M.rows() % 2 != 0 || M.rows() == 0) return false;
   const int n = static_cast<int>(M.rows()), g = n / 2;
@@ -52,7 +43,7 @@ IntMatrix multiply_exact(const IntMatrix& a, const IntMatrix& b) {
 
 IntMatrix symplectic_inverse(const IntMatrix& M) {
   const int g = static_cast<int>(M.rows() / 2);
-  IntMatrix J = symplectic_form(g);
+  IntMatrix J = symplectic_j(g);
   IntMatrix Jneg = -J;
   return multiply_exact(multiply_exact(Jneg, M.transpose()), J);
 }

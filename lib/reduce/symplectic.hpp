@@ -30,9 +30,6 @@ struct ComplexMatrix {
   int rows() const { return static_cast<int>(re.rows()); }
 };
 
-/// J = [[0, I], [-I, 0]] of size 2g×2g.
-IntMatrix symplectic_form(int g);
-
 /// Exact test of Mᵀ J M = J (computed in big integers; no overflow). False for a non-square or
 /// odd-sized M.
 bool is_symplectic(const IntMatrix& M);

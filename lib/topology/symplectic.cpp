@@ -77,15 +77,6 @@ void dual_cochains_of(const Complex& c, const std::vector<Walk>& cycles, const I
 
 }  // namespace
 
-IntMatrix symplectic_j(int g) {
-  IntMatrix J = IntMatrix::Zero(2 * g, 2 * g);
-  for (int i = 0; i < g; ++i) {
-    J(i, g + i) = 1;
-    J(g + i, i) = -1;
-  }
-  return J;
-}
-
 IntMatrix symplectic_change_of_basis(const IntMatrix& C) {
   const size_t n = static_cast<size_t>(C.rows());
   if (C.cols() != C.rows()) throw Error(ErrorCode::usage, "intersection matrix not square");

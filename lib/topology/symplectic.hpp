@@ -29,9 +29,6 @@ struct SymplecticBasis {
   bool canonical = false;                           ///< intersection == J
 };
 
-/// The standard symplectic matrix J = [[0, I_g], [-I_g, 0]] ([2g×2g]).
-IntMatrix symplectic_j(int genus);
-
 /// For an alternating unimodular integer matrix C ([2g×2g]), an integer P with Pᵀ C P = J, by
 /// symplectic Gram-Schmidt over Z (proofs/symplectic.md, Theorem 2). Columns of P: the new
 /// basis a_1..a_g, b_1..b_g in terms of the old one. Pivot: the vector with the fewest nonzero

@@ -10,7 +10,7 @@ using namespace pm::test;
 
 TEST_CASE("generators are symplectic; products and inverses are exact") {
   for (int g = 1; g <= 3; ++g) {
-    CHECK(is_symplectic(symplectic_form(g)));
+    CHECK(is_symplectic(symplectic_j(g)));
     CHECK(is_symplectic(quasi_inversion_transform(g)));
     for (std::uint32_t seed = 1; seed <= 5; ++seed) {
       IntMatrix M = random_symplectic(g, 12, seed + 100 * g);
