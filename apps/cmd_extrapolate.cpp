@@ -109,6 +109,7 @@ int cmd_extrapolate(int argc, char** argv) {
   print_matrix("Im Omega (extrapolated)", r.omega.im, digits);
   std::cout << "error estimate (max |Omega_ij - limit|): " << to_decimal(r.error_estimate, 3) << "\n";
   for (const auto& w : r.warnings) std::cout << "warning: " << w << "\n";
+  for (const auto& w : r.notes) std::cout << "note: " << w << "\n";
   return 0;
 }
 

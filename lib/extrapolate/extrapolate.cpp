@@ -182,7 +182,17 @@ ExtrapolationResult<T> extrapolate(const std::vector<ExtrapolationLevel<T>>& inp
       // arithmetic progression continues it (proofs/extrapolation.md, Assumption E3).
       double next = k >= 3 ? 2 * out.orders[k - 2] - out.orders[k - 3] : -1;
       double r = std::round(p);
-      if (k >= 3 && std::fabs(p - next) <= 0.75 * (out.orders[k - 2] - out.orders[k - 3])) p = next;
+      const bool continues = k >= 3 && std::fabs(p - next) <= 0.75 * (out.orders[k - 2] - out.orders[k - 3]);
+      // Assumption E4: a further order that rests on one observation (its column has three members)
+      // and breaks the progression is not used; the result keeps the orders before it.
+      if (k >= 3 && !continues && obs.size() == 1) {
+        out.notes.push_back("order " + std::to_string(p) + " of column " + std::to_string(k - 1) +
+                            " rests on one observation and does not continue the progression of " +
+                            std::to_string(out.orders[k - 3]) + ", " + std::to_string(out.orders[k - 2]) +
+                            ": not used (proofs/extrapolation.md, E4)");
+        break;
+      }
+      if (continues) p = next;
       else if (std::fabs(p - r) <= 0.25 && r >= 1) p = r;
       else out.warnings.push_back("estimated order " + std::to_string(p) + " is not near an integer");
       if (k > 1 && !(p > out.orders.back())) {

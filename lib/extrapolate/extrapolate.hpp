@@ -62,6 +62,7 @@ struct ExtrapolationResult {
   T weight_sum = 0;                ///< Σ|w_j| of the final extrapolant (rounding amplification)
   bool reliable = true;            ///< false when a warning below was raised
   std::vector<std::string> warnings;
+  std::vector<std::string> notes;  ///< decisions that do not flag the data (an order not used, E4)
 };
 
 /// max_ij |a_ij − b_ij| (complex moduli): the measure of error_estimate, column_changes and of

@@ -633,6 +633,7 @@ std::string to_json(const ExtrapolationResult<Mpfr>& r, const std::string& preci
   doc["observed_orders"] = std::move(observed);
   doc["reliable"] = r.reliable;
   doc["warnings"] = Json(r.warnings);
+  doc["notes"] = Json(r.notes);
   doc["weight_sum"] = to_decimal(r.weight_sum, 6);
   Json levels = Json::array();
   for (const auto& L : r.levels) {

@@ -134,3 +134,22 @@ TEST_CASE("extrapolate: argument checks") {
   bad.orders = {4, 2};
   CHECK_THROWS_AS(extrapolate(levels, bad), Error);
 }
+
+TEST_CASE("extrapolate: an order resting on one observation that breaks the progression is not used (E4)") {
+  // h^2, h^3 and a small h^6 term on five levels: after 2, 3 the progression predicts 4, the
+  // single observation of column 2 says about 6: that order is not used, the result keeps 2, 3,
+  // and its estimate still covers the error the h^6 term leaves.
+  auto levels = synthetic(5, 2, 3, 6, 0.05);
+  ExtrapolationResult<double> r = extrapolate(levels);
+  REQUIRE(r.orders.size() == 2);
+  CHECK(r.orders[0] == 2.0);
+  CHECK(r.orders[1] == 3.0);
+  CHECK(r.notes.size() == 1);
+  CHECK(r.error_estimate >= max_diff(r.omega, kLimit));
+  // A third order that continues the progression (2, 4, 6) is used.
+  ExtrapolationResult<double> r6 = extrapolate(synthetic(5, 2, 4, 6, 0.05));
+  REQUIRE(r6.orders.size() == 3);
+  CHECK(r6.orders[2] == 6.0);
+  CHECK(r6.notes.empty());
+  CHECK(max_diff(r6.omega, kLimit) < 1e-12);
+}
