@@ -411,7 +411,8 @@ ErrorEstimateSummary summary_of(const ErrorEstimate<T>& e) {
       "residual bound ||r_k|| ||r_l|| / lambda_2 (estimated) plus the rounding of weights, forms "
       "and H, propagated by the sensitivity of Omega to H";
   s.how += e.exhaustive_sensitivity ? " (all directions, first order)" : " (8 sampled directions x4, first order)";
-  s.how += "; an estimate, not a proof: lambda_2 is estimated by inverse iteration (proofs/error-bounds.md)";
+  s.how += "; an estimate, not a proof: lambda_2 is estimated by Lanczos steps on the double factor (inverse "
+           "iteration when the factorization is over the working scalar only; proofs/error-bounds.md)";
   return s;
 }
 
