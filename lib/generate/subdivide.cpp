@@ -62,6 +62,10 @@ Surface subdivide_at(const Surface& s, const std::vector<double>& t) {
   const bool intrinsic = !s.embedded();
   std::vector<double> old_sq;
   if (intrinsic) old_sq = s.edge_sq_lengths;
+  // The old face laid out in the plane (v_0 = 0, v_1 on the x axis) and its split points m_i on
+  // side v_i v_{i+1}: computed once per old face (g runs through the faces in order).
+  int laid_out = -1;
+  std::array<std::array<double, 2>, 3> v{}, m{};
   for (int g = 0; g < 12 * F; ++g) {
     if (n.he_edge[g] >= 0) continue;
     int e = (int)n.edge_halfedge.size();
@@ -80,17 +84,18 @@ Surface subdivide_at(const Surface& s, const std::vector<double>& t) {
         else sq = old_sq[c.he_edge[3 * f + (piece + 2) % 3]];
         sq /= 4;
       } else {
-        // Lay the old face out in the plane: v_0 = 0, v_1 on the x axis; m_i on side v_i v_{i+1}.
-        const double l01 = old_sq[c.he_edge[h0]], l12 = old_sq[c.he_edge[h0 + 1]], l20 = old_sq[c.he_edge[h0 + 2]];
-        const double a = std::sqrt(l01);
-        const double x2 = (l01 + l20 - l12) / (2 * a), y2 = std::sqrt(std::max(0.0, l20 - x2 * x2));
-        const std::array<std::array<double, 2>, 3> v{{{0, 0}, {a, 0}, {x2, y2}}};
-        std::array<std::array<double, 2>, 3> m;
-        for (int i = 0; i < 3; ++i) {
-          const double si = split(h0 + i);
-          const auto& p = v[i];
-          const auto& q = v[(i + 1) % 3];
-          m[i] = {p[0] + si * (q[0] - p[0]), p[1] + si * (q[1] - p[1])};
+        if (laid_out != f) {
+          const double l01 = old_sq[c.he_edge[h0]], l12 = old_sq[c.he_edge[h0 + 1]], l20 = old_sq[c.he_edge[h0 + 2]];
+          const double a = std::sqrt(l01);
+          const double x2 = (l01 + l20 - l12) / (2 * a), y2 = std::sqrt(std::max(0.0, l20 - x2 * x2));
+          v = {{{0, 0}, {a, 0}, {x2, y2}}};
+          for (int i = 0; i < 3; ++i) {
+            const double si = split(h0 + i);
+            const auto& p = v[i];
+            const auto& q = v[(i + 1) % 3];
+            m[i] = {p[0] + si * (q[0] - p[0]), p[1] + si * (q[1] - p[1])};
+          }
+          laid_out = f;
         }
         // Slots of the new face: corner i is (v_i, m_i, m_{i-1}), the middle one (m_0, m_1, m_2).
         const int prev = (piece + 2) % 3;
@@ -130,9 +135,9 @@ Surface subdivide_at(const Surface& s, const std::vector<double>& t) {
 
 }  // namespace
 
-std::vector<double> vertex_angle_sums(const Surface& s) {
-  const Complex& c = s.complex;
-  const std::vector<double> sq = s.squared_lengths_double();
+std::vector<double> vertex_angle_sums(const Surface& s) { return vertex_angle_sums(s.complex, s.squared_lengths_double()); }
+
+std::vector<double> vertex_angle_sums(const Complex& c, const std::vector<double>& sq) {
   std::vector<double> theta(c.num_vertices, 0.0);
   for (int f = 0; f < c.num_faces(); ++f)
     for (int i = 0; i < 3; ++i) {

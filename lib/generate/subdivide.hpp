@@ -16,7 +16,10 @@ namespace pm {
 /// (1 + the largest old one) + e; each new face carries its old face's. Error(usage) when the result would exceed 2^30 half-edges.
 Surface midpoint_subdivide(const Surface& surface);
 
-/// The angle sum at every vertex ([V], radians) from the squared edge lengths.
+/// The angle sum at every vertex ([V], radians) of complex c with squared edge lengths sq ([E]),
+/// by the law of cosines.
+std::vector<double> vertex_angle_sums(const Complex& c, const std::vector<double>& sq);
+/// The same for a surface (its squared lengths, embedded or intrinsic).
 std::vector<double> vertex_angle_sums(const Surface& surface);
 
 /// The fraction mu of a graded split next to a vertex of (effective) angle sum theta: 1/2 when

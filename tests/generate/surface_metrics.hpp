@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/complex.hpp"
+#include "generate/subdivide.hpp"
 
 namespace pm::test {
 
@@ -54,19 +55,8 @@ inline double total_area(const Complex& c, const std::vector<double>& sq) {
   return sum;
 }
 
-/// Sum of the corner angles at every vertex (law of cosines). Corner k of face f is opposite
-/// half-edge 3f + (k+1) % 3.
-inline std::vector<double> angle_sums(const Complex& c, const std::vector<double>& sq) {
-  std::vector<double> sum(c.num_vertices, 0.0);
-  for (int f = 0; f < c.num_faces(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      double opposite = sq[c.he_edge[3 * f + (k + 1) % 3]];
-      double s1 = sq[c.he_edge[3 * f + k]], s2 = sq[c.he_edge[3 * f + (k + 2) % 3]];
-      double cosine = (s1 + s2 - opposite) / (2 * std::sqrt(s1 * s2));
-      sum[c.he_vertex[3 * f + k]] += std::acos(std::clamp(cosine, -1.0, 1.0));
-    }
-  return sum;
-}
+/// Sum of the corner angles at every vertex: the library's law-of-cosines kernel.
+inline std::vector<double> angle_sums(const Complex& c, const std::vector<double>& sq) { return vertex_angle_sums(c, sq); }
 
 /// Smallest corner angle over all faces, in radians.
 inline double min_angle(const Complex& c, const std::vector<double>& sq) {
