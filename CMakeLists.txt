@@ -61,6 +61,8 @@ endif()
 # export still lists the two libraries in its INTERFACE_LINK_LIBRARIES for consumers to link.
 target_include_directories(pm_solve PRIVATE ${ARB_INCLUDE_DIR})
 target_link_libraries(pm_solve PRIVATE ${ARB_LIBRARY} ${FLINT_LIBRARY})
+# Double-double error-free transformations must not be fused into fma by the compiler.
+set_source_files_properties(lib/solve/residual.cpp lib/solve/refine_solver.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # The aggregate library other projects link: periodmatrix::periodmatrix
 add_library(periodmatrix INTERFACE)

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "solve/compact_mpfr.hpp"
 #include "solve/threads.hpp"
 
 namespace pm {
@@ -32,8 +33,9 @@ int block_begin(int n, int blocks, int b) { return static_cast<int>(static_cast<
 
 /// compute_geometry for Mpfr in raw MPFR: the same operations in the same order as the generic code
 /// (Kahan's Heron formula, cot = (b + c − a)/(4A), w_e = Σ cot/2 in half-edge order), hence the same
-/// bits, with per-thread scratch numbers instead of a Boost temporary per operation; faces in
-/// parallel, the weight sums sequential.
+/// bits, with per-thread scratch numbers instead of a Boost temporary per operation; the side
+/// lengths once per edge, faces in parallel, then each edge's weight sum (its half-edges in
+/// increasing order, as the generic loop adds them) in parallel over edges.
 Geometry<Mpfr> compute_geometry_mpfr(const Complex& complex, const std::vector<Mpfr>& sq) {
   const int F = complex.num_faces(), E = complex.num_edges();
   const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
@@ -43,20 +45,26 @@ Geometry<Mpfr> compute_geometry_mpfr(const Complex& complex, const std::vector<M
   g.cot.resize(3 * static_cast<size_t>(F));
   g.weight.assign(E, Mpfr(0));
   const int blocks = std::max(1, std::min(kBlocks, F));
+  const int threads = resolved_threads(SolverOptions{});
+  CompactMpfrArray sides(static_cast<std::size_t>(E), prec);
+  parallel_for(std::max(1, std::min(kBlocks, E)), threads, [&](int b) {
+    const int n = std::max(1, std::min(kBlocks, E));
+    for (int e = block_begin(E, n, b), end = block_begin(E, n, b + 1); e < end; ++e)
+      mpfr_sqrt(sides.ptr(e), sq[e].backend().data(), MPFR_RNDN);
+  });
   std::vector<int> first_bad(blocks, std::numeric_limits<int>::max());
-  parallel_for(blocks, resolved_threads(SolverOptions{}), [&](int b) {
-    mpfr_t side[3], f1, f2, f3, f4, t;
-    for (auto& x : side) mpfr_init2(x, prec);
+  parallel_for(blocks, threads, [&](int b) {
+    mpfr_t f1, f2, f3, f4, t;
     for (mpfr_ptr x : {f1, f2, f3, f4, t}) mpfr_init2(x, prec);
     for (int f = block_begin(F, blocks, b), end = block_begin(F, blocks, b + 1); f < end; ++f) {
-      mpfr_srcptr l[3];
+      mpfr_srcptr l[3], side[3];
       for (int i = 0; i < 3; ++i) {
         l[i] = sq[complex.he_edge[3 * f + i]].backend().data();
-        mpfr_sqrt(side[i], l[i], MPFR_RNDN);
+        side[i] = sides.ptr(complex.he_edge[3 * f + i]);
       }
-      mpfr_ptr s3[3] = {side[0], side[1], side[2]};  // sorted a >= b >= c (ties: equal values)
-      std::sort(s3, s3 + 3, [](mpfr_ptr x, mpfr_ptr y) { return mpfr_greater_p(x, y) != 0; });
-      mpfr_ptr a = s3[0], bb = s3[1], c = s3[2];
+      mpfr_srcptr s3[3] = {side[0], side[1], side[2]};  // sorted a >= b >= c (ties: equal values)
+      std::sort(s3, s3 + 3, [](mpfr_srcptr x, mpfr_srcptr y) { return mpfr_greater_p(x, y) != 0; });
+      mpfr_srcptr a = s3[0], bb = s3[1], c = s3[2];
       mpfr_add(t, bb, c, MPFR_RNDN);
       mpfr_add(f1, a, t, MPFR_RNDN);  // a + (b + c)
       mpfr_sub(t, a, bb, MPFR_RNDN);
@@ -90,19 +98,29 @@ Geometry<Mpfr> compute_geometry_mpfr(const Complex& complex, const std::vector<M
         mpfr_div(g.cot[3 * f + i].backend().data(), t, f1, MPFR_RNDN);
       }
     }
-    for (auto& x : side) mpfr_clear(x);
     for (mpfr_ptr x : {f1, f2, f3, f4, t}) mpfr_clear(x);
   });
   const int bad = *std::min_element(first_bad.begin(), first_bad.end());
   if (bad != std::numeric_limits<int>::max()) throw_degenerate(complex, sq, bad);
-  mpfr_t t;
-  mpfr_init2(t, prec);
-  for (int h = 0; h < 3 * F; ++h) {
-    mpfr_div_2ui(t, g.cot[h].backend().data(), 1, MPFR_RNDN);
-    mpfr_ptr w = g.weight[complex.he_edge[h]].backend().data();
-    mpfr_add(w, w, t, MPFR_RNDN);
-  }
-  mpfr_clear(t);
+  sides = CompactMpfrArray();
+  parallel_for(std::max(1, std::min(kBlocks, E)), threads, [&](int b) {
+    const int n = std::max(1, std::min(kBlocks, E));
+    mpfr_t t;
+    mpfr_init2(t, prec);
+    for (int e = block_begin(E, n, b), end = block_begin(E, n, b + 1); e < end; ++e) {
+      // w_e = (0 + cot_h/2) + cot_h'/2 for its half-edges h < h' (the generic loop's order).
+      const int h0 = complex.edge_halfedge[e], h1 = complex.he_twin[h0];
+      const int lo = h1 < 0 ? h0 : std::min(h0, h1), hi = h1 < 0 ? -1 : std::max(h0, h1);
+      mpfr_ptr w = g.weight[e].backend().data();
+      mpfr_div_2ui(t, g.cot[lo].backend().data(), 1, MPFR_RNDN);
+      mpfr_add(w, w, t, MPFR_RNDN);
+      if (hi >= 0) {
+        mpfr_div_2ui(t, g.cot[hi].backend().data(), 1, MPFR_RNDN);
+        mpfr_add(w, w, t, MPFR_RNDN);
+      }
+    }
+    mpfr_clear(t);
+  });
   for (int e = 0; e < E; ++e)
     if (mpfr_sgn(g.weight[e].backend().data()) < 0) ++g.negative_weights;
   return g;

@@ -10,9 +10,9 @@ namespace pm {
 
 namespace {
 
-/// W for Mpfr in raw MPFR: det of each face and pair by three exactly rounded ab − cd (mpfr_fmms),
+/// W for Mpfr in raw MPFR: per face and pair one exactly rounded x0 y1 − x1 y0 (mpfr_fmms; Lemma 1),
 /// faces in fixed blocks reduced in block order (bits independent of the thread count), the
-/// division by 6 once at the end.
+/// division by 2 once at the end.
 Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> wedge_matrix_mpfr(
     const Complex& complex, const Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic>& forms) {
   const int K = static_cast<int>(forms.cols()), F = complex.num_faces();
@@ -22,32 +22,22 @@ Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> wedge_matrix_mpfr(
     const int f0 = static_cast<int>(static_cast<long long>(F) * b / blocks);
     const int f1 = static_cast<int>(static_cast<long long>(F) * (b + 1) / blocks);
     std::vector<Mpfr>& W = partial[b];
-    Mpfr det, t;
+    Mpfr det;
     for (int f = f0; f < f1; ++f) {
-      // With x_i = s_i h_i: x_a y_b − x_b y_a = s_a s_b (h_a h'_b − h_b h'_a), and mpfr_fmms rounds
-      // exactly once, so negating the unsigned minor gives the signed one's bits (no copies).
-      int edge[3], sign[3];
-      for (int i = 0; i < 3; ++i) {
-        edge[i] = complex.he_edge[3 * f + i];
-        sign[i] = complex.sign(3 * f + i);
-      }
+      // With x_i = s_i h_i: x0 y1 − x1 y0 = s0 s1 (h0 h'1 − h1 h'0), and mpfr_fmms rounds once, so
+      // subtracting the unsigned minor when s0 != s1 gives the signed one's bits (no copies).
+      const int e0 = complex.he_edge[3 * f], e1 = complex.he_edge[3 * f + 1];
+      const bool flip = complex.sign(3 * f) != complex.sign(3 * f + 1);
       for (int k = 0; k < K; ++k)
         for (int l = k + 1; l < K; ++l) {
-          mpfr_srcptr x0 = forms(edge[0], k).backend().data(), x1 = forms(edge[1], k).backend().data(),
-                      x2 = forms(edge[2], k).backend().data();
-          mpfr_srcptr y0 = forms(edge[0], l).backend().data(), y1 = forms(edge[1], l).backend().data(),
-                      y2 = forms(edge[2], l).backend().data();
-          mpfr_ptr d = det.backend().data(), tp = t.backend().data();
-          mpfr_fmms(d, x1, y2, x2, y1, MPFR_RNDN);
-          if (sign[1] != sign[2]) mpfr_neg(d, d, MPFR_RNDN);
-          mpfr_fmms(tp, x0, y2, x2, y0, MPFR_RNDN);
-          if (sign[0] != sign[2]) mpfr_neg(tp, tp, MPFR_RNDN);
-          mpfr_sub(d, d, tp, MPFR_RNDN);
-          mpfr_fmms(tp, x0, y1, x1, y0, MPFR_RNDN);
-          if (sign[0] != sign[1]) mpfr_neg(tp, tp, MPFR_RNDN);
-          mpfr_add(d, d, tp, MPFR_RNDN);
+          mpfr_ptr d = det.backend().data();
+          mpfr_fmms(d, forms(e0, k).backend().data(), forms(e1, l).backend().data(), forms(e1, k).backend().data(),
+                    forms(e0, l).backend().data(), MPFR_RNDN);
           mpfr_ptr w = W[static_cast<size_t>(k) * K + l].backend().data();
-          mpfr_add(w, w, d, MPFR_RNDN);
+          if (flip)
+            mpfr_sub(w, w, d, MPFR_RNDN);
+          else
+            mpfr_add(w, w, d, MPFR_RNDN);
         }
     }
   });
@@ -58,7 +48,7 @@ Eigen::Matrix<Mpfr, Eigen::Dynamic, Eigen::Dynamic> wedge_matrix_mpfr(
       for (int l = k + 1; l < K; ++l) out(k, l) += partial[b][static_cast<size_t>(k) * K + l];
   for (int k = 0; k < K; ++k)
     for (int l = k + 1; l < K; ++l) {
-      out(k, l) /= 6;
+      out(k, l) /= 2;
       out(l, k) = -out(k, l);
     }
   return out;
@@ -80,18 +70,19 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> wedge_matrix(
   const Eigen::Index K = forms.cols();
   Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> W =
       Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(K, K);
-  std::vector<T> vals(3 * static_cast<size_t>(K));
+  // Lemma 1 (proofs/star-wedge.md §1): on closed cochains the face's value is (x0 y1 − x1 y0) / 2.
+  std::vector<T> vals(2 * static_cast<size_t>(K));
   for (int f = 0; f < complex.num_faces(); ++f) {
-    for (int i = 0; i < 3; ++i) {
-      int h = 3 * f + i;
-      int s = complex.sign(h);
+    for (int i = 0; i < 2; ++i) {
+      const int h = 3 * f + i;
       for (Eigen::Index k = 0; k < K; ++k) {
-        T v = forms(complex.he_edge[h], k);
-        vals[3 * k + i] = s > 0 ? v : T(-v);
+        const T& v = forms(complex.he_edge[h], k);
+        vals[2 * k + i] = complex.sign(h) > 0 ? v : T(-v);
       }
     }
     for (Eigen::Index k = 0; k < K; ++k)
-      for (Eigen::Index l = k + 1; l < K; ++l) W(k, l) += wedge_on_face(&vals[3 * k], &vals[3 * l]);
+      for (Eigen::Index l = k + 1; l < K; ++l)
+        W(k, l) += (vals[2 * k] * vals[2 * l + 1] - vals[2 * k + 1] * vals[2 * l]) / 2;
   }
   for (Eigen::Index k = 0; k < K; ++k)
     for (Eigen::Index l = 0; l < k; ++l) W(k, l) = -W(l, k);

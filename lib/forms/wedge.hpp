@@ -12,9 +12,11 @@ namespace pm {
 template <class T>
 T wedge_on_face(const T x[3], const T y[3]);
 
-/// W_kl = sum_f (h_k ∧ h_l)(f), K×K antisymmetric, for forms in the columns of `forms` (E×K).
-/// For closed cochains Kronecker dual to a symplectic basis (a_1..a_g, b_1..b_g) it equals
-/// J = [[0, I], [−I, 0]] in exact arithmetic (proofs/star-wedge.md, Theorem 1).
+/// W_kl = sum_f (h_k ∧ h_l)(f), K×K antisymmetric, for closed forms in the columns of `forms`
+/// (E×K), each face evaluated as (x0 y1 − x1 y0) / 2, which equals wedge_on_face on closed
+/// cochains (proofs/star-wedge.md, Lemma 1) at a third of the products. For closed cochains
+/// Kronecker dual to a symplectic basis (a_1..a_g, b_1..b_g) it equals J = [[0, I], [−I, 0]] in
+/// exact arithmetic (Theorem 1).
 template <class T>
 Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> wedge_matrix(
     const Complex& complex, const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& forms);

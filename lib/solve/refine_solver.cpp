@@ -1,6 +1,8 @@
 #include "solve/refine_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <type_traits>
 
 #include "core/error.hpp"
@@ -20,6 +22,33 @@ void append_note(std::string& note, const std::string& text) {
   note += text;
 }
 
+
+/// Double-double solves per refinement step at most (each gains about -log2(κ u_double) bits).
+constexpr int kMaxInnerSolves = 6;
+
+/// Bits a double-double correction can gain at most: its residual's rounding floor is about
+/// 2^-106 of the right-hand side (measured 1e-32 on the pretzels).
+constexpr double kInnerFloorBits = 104;
+
+/// Whether one more double-double solve pays (§1b): the refinement still needs `bits_needed` bits
+/// from this step on; a correction worth `a` bits leaves ceil(bits_needed / a) refinement steps.
+/// Another solve is expected to multiply the inner residual by its last ratio (capped at the
+/// rounding floor); it pays only if it saves a refinement step (each costs a T residual).
+inline bool continue_inner(double start, double before, double now, double bits_needed) {
+  if (!(now > 0)) return false;
+  const double a = std::log2(start / now);
+  if (a >= bits_needed) return false;
+  const double a_next = std::min(kInnerFloorBits, a + std::log2(before / now));
+  if (!(a_next > a)) return false;
+  return std::ceil(bits_needed / a_next) < std::ceil(bits_needed / a);
+}
+
+/// (hi, lo) += c in double-double (two_sum, then renormalised; Knuth TAOCP 4.2.2).
+inline void add_double(double& hi, double& lo, double c) {
+  const double s = hi + c, bb = s - hi, e = (hi - (s - bb)) + (c - bb) + lo;
+  hi = s + e;
+  lo = e - (hi - s);
+}
 
 /// ||v||_inf of a compact MPFR vector, as an Mpfr of v's precision.
 Mpfr compact_norm_inf(const CompactMpfrArray& v) {
@@ -45,6 +74,19 @@ long compact_scale_to_double(const CompactMpfrArray& v, double* out) {
     long e = 0;
     double f = mpfr_get_d_2exp(&e, v.ptr(i), MPFR_RNDN);
     out[i] = std::ldexp(f, static_cast<int>(e - k));
+  }
+  return k;
+}
+
+/// The double-double image of a compact vector: v 2^-k = hi + lo up to one rounding of each part,
+/// k chosen as in compact_scale_to_double (||hi|| in [1/2, 1)); returns k. t: scratch of v's
+/// precision (>= 53 bits).
+long compact_scale_to_double_double(const CompactMpfrArray& v, double* hi, double* lo, mpfr_ptr t) {
+  const long k = compact_scale_to_double(v, hi);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    mpfr_mul_2si(t, v.ptr(i), -k, MPFR_RNDN);
+    mpfr_sub_d(t, t, hi[i], MPFR_RNDN);
+    lo[i] = mpfr_get_d(t, MPFR_RNDN);
   }
   return k;
 }
@@ -195,10 +237,14 @@ typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve_mpfr_block(const
     const int threads = resolved_threads(options_);
     struct Column {
       CompactMpfrArray b, x, r;
-      T norm_b, norm_r, norm_best;
+      T norm_b, norm_r, norm_best, target;
       long k = 0;
       int steps = 0;
       bool converged = false, stagnated = false, slow = false, active = true;
+      // The correction solve L d = r 2^-k in double-double (proofs/precision.md §1b).
+      std::vector<double> r_hi, r_lo, d_hi, d_lo, s_hi, s_lo;
+      double inner_start = 0, inner_norm = 0, inner_bits_needed = 0;
+      bool inner_active = false;
     };
     std::vector<Column> col(K);
     refinement_steps_.assign(K, 0);
@@ -216,6 +262,7 @@ typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve_mpfr_block(const
       s.norm_r = s.norm_b;
       s.norm_best = s.norm_b;
       s.converged = test.converged(s.norm_r, s.norm_b, T(0));
+      s.target = test.target(s.norm_b, T(0));
       s.active = !s.converged;
     });
     Eigen::MatrixXd D;
@@ -226,16 +273,62 @@ typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve_mpfr_block(const
         if (col[c].active && col[c].steps < options_.max_iterations) active.push_back(c);
         else col[c].active = false;
       if (active.empty()) break;
-      D.resize(n, static_cast<Eigen::Index>(active.size()));
+      // The correction: refinement in double-double on the double factor (§1b), stopped when its
+      // residual fails to halve (the last correction is taken back), when one more solve would not
+      // save a refinement step (continue_inner), or after kMaxInnerSolves solves.
       parallel_for(static_cast<int>(active.size()), threads, [&](int j) {
-        col[active[j]].k = compact_scale_to_double(col[active[j]].r, D.col(j).data());
+        Column& s = col[active[j]];
+        for (auto* v : {&s.r_hi, &s.r_lo, &s.s_hi, &s.s_lo}) v->resize(n);
+        s.d_hi.assign(n, 0.0);
+        s.d_lo.assign(n, 0.0);
+        mpfr_t t;
+        mpfr_init2(t, prec < 53 ? 53 : prec);
+        s.k = compact_scale_to_double_double(s.r, s.r_hi.data(), s.r_lo.data(), t);
+        mpfr_clear(t);
+        s.s_hi = s.r_hi;
+        s.inner_start = 0;
+        for (double v : s.r_hi) s.inner_start = std::max(s.inner_start, std::fabs(v));
+        s.inner_norm = s.inner_start;
+        T scaled_target = s.target;  // the T target relative to r 2^-k (0 below double's range)
+        mpfr_mul_2si(scaled_target.backend().data(), scaled_target.backend().data(), -s.k, MPFR_RNDN);
+        const double target = to_double(scaled_target) / 16;
+        s.inner_bits_needed = target > 0 ? std::log2(s.inner_start / target) : 1e4;
+        s.inner_active = s.inner_start > 0;
       });
-      factor_->solve(D);
+      std::vector<int> inner;
+      for (int pass = 0;; ++pass) {
+        inner.clear();
+        for (int c : active)
+          if (col[c].inner_active) inner.push_back(c);
+        if (inner.empty()) break;
+        D.resize(n, static_cast<Eigen::Index>(inner.size()));
+        for (std::size_t j = 0; j < inner.size(); ++j)
+          std::copy(col[inner[j]].s_hi.begin(), col[inner[j]].s_hi.end(), D.col(static_cast<Eigen::Index>(j)).data());
+        factor_->solve(D);
+        parallel_for(static_cast<int>(inner.size()), threads, [&](int j) {
+          Column& s = col[inner[j]];
+          const double* c = D.col(j).data();
+          for (int i = 0; i < n; ++i) add_double(s.d_hi[i], s.d_lo[i], c[i]);
+          if (pass + 1 == kMaxInnerSolves) {
+            s.inner_active = false;
+            return;
+          }
+          const double norm = op_->residual_double_double(s.r_hi.data(), s.r_lo.data(), s.d_hi.data(),
+                                                           s.d_lo.data(), s.s_hi.data(), s.s_lo.data());
+          if (!(norm * 2 <= s.inner_norm)) {  // no progress: take the correction back
+            for (int i = 0; i < n; ++i) add_double(s.d_hi[i], s.d_lo[i], -c[i]);
+            s.inner_active = false;
+            return;
+          }
+          s.inner_active = continue_inner(s.inner_start, s.inner_norm, norm, s.inner_bits_needed);
+          s.inner_norm = norm;
+        });      }
       parallel_for(static_cast<int>(active.size()), threads, [&](int j) {
         Column& s = col[active[j]];
         mpfr_t t;
         mpfr_init2(t, prec < 53 ? 53 : prec);
-        compact_add_scaled_double(s.x, D.col(j).data(), s.k, t);
+        compact_add_scaled_double(s.x, s.d_hi.data(), s.k, t);
+        compact_add_scaled_double(s.x, s.d_lo.data(), s.k, t);
         ++s.steps;
         op_->residual(s.b, s.x, s.r);
         s.norm_r = compact_norm_inf(s.r);
@@ -246,9 +339,13 @@ typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve_mpfr_block(const
         } else if (!(s.norm_r * 2 <= s.norm_best)) {  // failed to halve: κ u_double too large
           s.stagnated = true;
           s.active = false;
-          // Back to the best iterate (up to one rounding: any start serves the CG fallback).
-          for (int i = 0; i < n; ++i) D(i, j) = -D(i, j);
-          compact_add_scaled_double(s.x, D.col(j).data(), s.k, t);
+          // Back to the best iterate (up to rounding: any start serves the CG fallback).
+          for (int i = 0; i < n; ++i) {
+            s.d_hi[i] = -s.d_hi[i];
+            s.d_lo[i] = -s.d_lo[i];
+          }
+          compact_add_scaled_double(s.x, s.d_hi.data(), s.k, t);
+          compact_add_scaled_double(s.x, s.d_lo.data(), s.k, t);
         } else {
           using std::log;
           const T rho = s.norm_r / s.norm_best;
@@ -259,9 +356,12 @@ typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve_mpfr_block(const
           }
           s.norm_best = s.norm_r;
         }
+        s.target = test.target(s.norm_b, norm_x);
         mpfr_clear(t);
       });
     }
+    for (Column& s : col)
+      for (auto* v : {&s.r_hi, &s.r_lo, &s.d_hi, &s.d_lo, &s.s_hi, &s.s_lo}) std::vector<double>().swap(*v);
     // Converged columns need only x from here: free b and r before the Boost result exists.
     for (Column& s : col)
       if (s.converged) {

@@ -43,7 +43,8 @@ class RefinementSolver : public SpdSolver<T> {
   const std::vector<int>& fallback_cg_iterations() const { return fallback_iterations_; }
 
  private:
-  /// Mpfr with a double factor: all columns refined together (one block solve per step), the
+  /// Mpfr with a double factor: all columns refined together, each step's correction solved by
+  /// refinement in double-double on the double factor (block solves; proofs/precision.md §1b), the
   /// MPFR work of the columns in parallel on compact vectors.
   Matrix solve_mpfr_block(const Matrix& b);
   SolverOptions options_;

@@ -50,6 +50,14 @@ class LaplacianOperator {
   /// y := L x (pinned entry of y := 0).
   void apply(const Vector& x, Vector& y) const;
 
+  /// The inner residual of the double-double correction solve (proofs/precision.md §1b), Mpfr only
+  /// (Error(usage) otherwise): s := r − L d in double-double arithmetic, every vector a pair
+  /// (hi, lo) of [num_vertices] doubles and every weight rounded to double-double (w_hi + w_lo),
+  /// rows as in residual(): s_u = r_u + Σ_{e=(u,v)} w_e (d_v − d_u), terms in a fixed order, the
+  /// pinned entry 0. Returns ||s_hi||_inf.
+  double residual_double_double(const double* r_hi, const double* r_lo, const double* d_hi, const double* d_lo,
+                                double* s_hi, double* s_lo) const;
+
   /// Bytes of T data held (weights), for memory reports.
   std::size_t weight_bytes() const;
 
@@ -64,6 +72,7 @@ class LaplacianOperator {
   std::vector<int> row_edge_;    ///< [2m] the edge (index into the weights)
   std::vector<T> weights_;       ///< [m] non-Mpfr scalars
   CompactMpfrArray mpfr_weights_;  ///< [m] Mpfr only
+  std::vector<double> weight_hi_, weight_lo_;  ///< [m] Mpfr only: the weights as double-double
 };
 
 // ---- vector helpers shared by the refinement and CG solvers (infinity norms, power-of-two

@@ -151,6 +151,85 @@ TEST_CASE("star-wedge: the published form is negative definite, the corrected on
   }
 }
 
+TEST_CASE("closed coordinates: the wedge and star-wedge kernels equal the 3x3 forms on closed cochains, exactly") {
+  // Closed cochains h = integer class + dφ (φ random rationals) on a torus grid: wedge_matrix's
+  // (x0 y1 − x1 y0)/2 equals the sum of wedge_on_face (eq. 16) exactly (Lemma 1), and the closed
+  // star-wedge form G' equals PᵀGP exactly for both forms (Corollary 2), with any positive A.
+  auto t = test::torus_of_revolution<double>(6, 5, 2, 1, Diagonals::random, 0.0, 4);
+  const Complex& c = t.complex;
+  std::mt19937 rng(8);
+  DenseMatrixT<Rational> forms(c.num_edges(), 3);
+  std::vector<Rational> phi(c.num_vertices);
+  for (int k = 0; k < 3; ++k) {
+    for (auto& p : phi) p = Rational(static_cast<int>(rng() % 201) - 100, 1 + static_cast<int>(rng() % 37));
+    for (int e = 0; e < c.num_edges(); ++e)
+      forms(e, k) = Rational(k < 2 ? t.cochains[k][e] : 0) + phi[c.edge_head(e)] - phi[c.edge_tail(e)];
+  }
+  DenseMatrixT<Rational> W3 = DenseMatrixT<Rational>::Zero(3, 3);
+  for (int f = 0; f < c.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 3; ++l) {
+        Rational x[3], y[3];
+        for (int i = 0; i < 3; ++i) {
+          x[i] = c.sign(3 * f + i) * forms(c.he_edge[3 * f + i], k);
+          y[i] = c.sign(3 * f + i) * forms(c.he_edge[3 * f + i], l);
+        }
+        W3(k, l) += wedge_on_face(x, y);
+      }
+  CHECK(wedge_matrix<Rational>(c, forms) == W3);
+  CHECK(W3.topLeftCorner(2, 2) == standard_symplectic<Rational>(1));
+  for (int trial = 0; trial < 20; ++trial) {
+    Rational l[3], A(1 + static_cast<int>(rng() % 50), 7);
+    for (auto& x : l) x = Rational(1 + static_cast<int>(rng() % 300), 1 + static_cast<int>(rng() % 11));
+    for (StarWedgeForm which : {StarWedgeForm::corrected, StarWedgeForm::published}) {
+      auto G = star_wedge_form<Rational>(l[0], l[1], l[2], A, which);
+      auto Gc = closed_star_wedge_form<Rational>(l[0], l[1], l[2], A, which);
+      const int P[3][2] = {{1, 0}, {0, 1}, {-1, -1}};
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) {
+          Rational v = 0;
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) v += P[i][a] * G[i][j] * P[j][b];
+          CHECK(Gc[a][b] == v);
+        }
+    }
+  }
+}
+
+TEST_CASE("closed coordinates: star_wedge_matrix in double and 256-bit MPFR equals the 3x3 sum on harmonic forms") {
+  for (int bits : {53, 256}) {
+    auto check = [&](auto zero) {
+      using T = decltype(zero);
+      auto t = test::torus_of_revolution<T>(12, 8, 3, 1, Diagonals::random, 0.1, 6);
+      Geometry<T> g = compute_geometry<T>(t.complex, t.sq_lengths);
+      auto hf = harmonic_projection<T>(t.complex, g, t.cochains);
+      for (StarWedgeForm which : {StarWedgeForm::corrected, StarWedgeForm::published}) {
+        DenseMatrixT<T> S3 = DenseMatrixT<T>::Zero(2, 2);
+        for (int f = 0; f < t.complex.num_faces(); ++f) {
+          const int* he = &t.complex.he_edge[3 * f];
+          auto G = star_wedge_form<T>(g.sq_length[he[0]], g.sq_length[he[1]], g.sq_length[he[2]], g.area[f], which);
+          for (int k = 0; k < 2; ++k)
+            for (int m = 0; m < 2; ++m)
+              for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j)
+                  S3(k, m) += t.complex.sign(3 * f + i) * hf.forms(he[i], k) * G[i][j] * t.complex.sign(3 * f + j) *
+                              hf.forms(he[j], m);
+        }
+        DenseMatrixT<T> S = star_wedge_matrix<T>(t.complex, g, hf.forms, which);
+        const double tol = bits == 53 ? 1e-12 : 1e-70;
+        CHECK(to_double(T(max_abs_diff<T>(S, S3) / S3.cwiseAbs().maxCoeff())) < tol);
+      }
+    };
+    if (bits == 53) {
+      check(0.0);
+    } else {
+      set_mpfr_precision_bits(256);
+      check(Mpfr(0));
+      set_mpfr_precision_bits(128);
+    }
+  }
+}
+
 TEST_CASE("star-wedge: the 3-4-5 worked example of proofs/star-wedge.md") {
   // l0² = 16, l1² = 9, l2² = 25, A = 6; closed cochain of g = (1, 0) on e0=(4,0), e1=(0,3), e2=(-4,-3).
   auto P = star_wedge_form<double>(16, 9, 25, 6, StarWedgeForm::published);

@@ -5,6 +5,7 @@
 #include <Eigen/Sparse>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <random>
@@ -239,6 +240,71 @@ TEST_CASE("refinement: random graph Laplacian, float128 and 256-bit MPFR") {
     s.solve(b);
     CHECK(s.report().relative_residual <= 1e-70);
   }
+}
+
+TEST_CASE("double-double residual: s = r - L d to about 2^-100 of |r| + |L||d| (proofs/precision.md §1b)") {
+  // Inputs r, d given as double-double pairs; the exact residual of the double-double weights is
+  // computed at 512 bits from the same pairs and compared with s_hi + s_lo.
+  MpfrPrecision prec(256);
+  auto L = bumpy_torus<Mpfr>(24, 16);
+  LaplacianOperator<Mpfr> op(L);
+  const int n = L.num_vertices;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  std::vector<double> rh(n), rl(n), dh(n), dl(n), sh(n), sl(n);
+  for (int i = 0; i < n; ++i) {
+    rh[i] = uni(rng);
+    rl[i] = std::ldexp(uni(rng), -54) * std::fabs(rh[i]);
+    dh[i] = i == L.pinned ? 0 : uni(rng) * 1e3;
+    dl[i] = i == L.pinned ? 0 : std::ldexp(uni(rng), -54) * std::fabs(dh[i]);
+  }
+  const double norm = op.residual_double_double(rh.data(), rl.data(), dh.data(), dl.data(), sh.data(), sl.data());
+  // Reference at 512 bits: r - L d with the weights as stored (256 bits), minus nothing else.
+  set_mpfr_precision_bits(512);
+  std::vector<Mpfr> ref(n);
+  for (int i = 0; i < n; ++i) ref[i] = Mpfr(rh[i]) + Mpfr(rl[i]);
+  std::vector<Mpfr> scale(n, Mpfr(0));
+  double max_scale = 0, max_err = 0, max_s = 0;
+  for (std::size_t e = 0; e < L.edges.size(); ++e) {
+    auto [u, v] = L.edges[e];
+    Mpfr w(L.weights[e]);
+    Mpfr flux = w * ((Mpfr(dh[v]) + Mpfr(dl[v])) - (Mpfr(dh[u]) + Mpfr(dl[u])));
+    ref[u] += flux;
+    ref[v] -= flux;
+    scale[u] += abs(flux);
+    scale[v] += abs(flux);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (i == L.pinned) {
+      CHECK(sh[i] == 0);
+      CHECK(sl[i] == 0);
+      continue;
+    }
+    max_scale = std::max(max_scale, to_double(Mpfr(scale[i] + abs(ref[i]))));
+    max_err = std::max(max_err, std::fabs(to_double(Mpfr(ref[i] - (Mpfr(sh[i]) + Mpfr(sl[i]))))));
+    max_s = std::max(max_s, std::fabs(sh[i]));
+  }
+  set_mpfr_precision_bits(256);
+  MESSAGE("double-double residual error " << max_err << " against terms of size " << max_scale);
+  CHECK(norm == max_s);
+  CHECK(max_err <= std::ldexp(max_scale, -100));
+  CHECK(max_err > 0);  // the weights' double-double rounding is visible: this is not the T residual
+}
+
+TEST_CASE("refinement at 256 bits: the double-double correction solve needs at most 3 steps where plain refinement needs 6") {
+  // Plain refinement gains about -log2(κ u_double) ≈ 40 bits per step, so 256 bits need >= 6
+  // steps (proofs/precision.md §1); with the correction solved in double-double each step gains
+  // about 100 bits (§1b).
+  MpfrPrecision prec(256);
+  auto L = bumpy_torus<Mpfr>(30, 20);
+  auto b = random_rhs<Mpfr>(600, 3, 9);
+  RefinementSolver<Mpfr> s;
+  s.factor(L);
+  Mat<Mpfr> x = s.solve(b);
+  for (int c = 0; c < 3; ++c) CHECK(s.refinement_steps()[c] <= 3);
+  CHECK(s.report().relative_residual <= 1e-70);
+  Mat<Mpfr> xd = direct_solve(L, b);
+  CHECK(to_double(Mpfr(max_abs<Mpfr>(x - xd) / max_abs<Mpfr>(xd))) <= 1000 * condition_estimate(L) * 1e-77);
 }
 
 TEST_CASE("refinement: bumpy torus cotan Laplacian, float128 and 256-bit MPFR") {
