@@ -1,5 +1,6 @@
 #include "forms/harmonic.hpp"
 
+#include <algorithm>
 #include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
@@ -234,7 +235,9 @@ DenseMatrixT<Mpfr> negative_divergence_of_cochains(const Complex& complex, const
     mpfr_init2(t, prec);
     for (int e = 0; e < complex.num_edges(); ++e) {
       const int u = complex.edge_tail(e), v = complex.edge_head(e);
-      if (u == v) continue;
+      // A zero term changes nothing (±0 added to a number, or to +0 in RNDN): the cochains live on
+      // the few edges that cross their cycles.
+      if (u == v || cochains[k][e] == 0) continue;
       mpfr_mul_si(t, weights[e].backend().data(), static_cast<long>(cochains[k][e]), MPFR_RNDN);
       mpfr_sub(d(v, k).backend().data(), d(v, k).backend().data(), t, MPFR_RNDN);
       mpfr_add(d(u, k).backend().data(), d(u, k).backend().data(), t, MPFR_RNDN);
@@ -314,33 +317,39 @@ HarmonicForms<T> harmonic_projection(const Complex& complex, const Geometry<T>& 
       for (int e = 0; e < E; ++e) {
         const int u = complex.edge_tail(e), v = complex.edge_head(e);
         mpfr_ptr h = out.forms(e, k).backend().data();
+        if (cochains[k][e] == 0) {  // fl(t) directly: the same bits as fl(fl(t) + 0)
+          mpfr_sub(h, out.potentials(v, k).backend().data(), out.potentials(u, k).backend().data(), MPFR_RNDN);
+          continue;
+        }
         mpfr_sub(t, out.potentials(v, k).backend().data(), out.potentials(u, k).backend().data(), MPFR_RNDN);
         mpfr_add_si(h, t, static_cast<long>(cochains[k][e]), MPFR_RNDN);  // = fl(ω + t), ω exact
       }
-      CompactMpfrArray div(V, prec), scale(V, prec);
+      // The residual in T; the scale it is measured against (Σ |w_e h_e| at each vertex) in double,
+      // which is ample for a normaliser.
+      CompactMpfrArray div(V, prec);
+      std::vector<double> scale(V, 0.0);
       for (int e = 0; e < E; ++e) {
         const int u = complex.edge_tail(e), v = complex.edge_head(e);
         if (u == v) continue;
         mpfr_mul(t, geometry.weight[e].backend().data(), out.forms(e, k).backend().data(), MPFR_RNDN);
         mpfr_add(div.ptr(v), div.ptr(v), t, MPFR_RNDN);
         mpfr_sub(div.ptr(u), div.ptr(u), t, MPFR_RNDN);
-        mpfr_abs(t, t, MPFR_RNDN);
-        mpfr_add(scale.ptr(u), scale.ptr(u), t, MPFR_RNDN);
-        mpfr_add(scale.ptr(v), scale.ptr(v), t, MPFR_RNDN);
+        const double a = std::fabs(mpfr_get_d(t, MPFR_RNDN));
+        scale[u] += a;
+        scale[v] += a;
       }
       const long bits = static_cast<long>(ScalarTraits<T>::bits());  // u = 2^-bits
       for (int u = 0; u < V; ++u) {
         mpfr_mul_2si(t, div.ptr(u), bits, MPFR_RNDN);  // exact
         out.residual_in_u(u, k) = std::fabs(mpfr_get_d(t, MPFR_RNDA));
       }
-      int num = 0, den = 0;
-      for (int u = 1; u < V; ++u) {
+      int num = 0;
+      for (int u = 1; u < V; ++u)
         if (mpfr_cmpabs(div.ptr(u), div.ptr(num)) > 0) num = u;
-        if (mpfr_cmp(scale.ptr(u), scale.ptr(den)) > 0) den = u;
-      }
-      T n = div.get(num), d = scale.get(den);
+      const double d = *std::max_element(scale.begin(), scale.end());
+      T n = div.get(num);
       n = abs_s(n);
-      out.residual[k] = d > 0 ? T(n / d) : n;
+      out.residual[k] = d > 0 ? T(n / T(d)) : n;
       mpfr_clear(t);
     });
     for (Eigen::Index k = 0; k < K; ++k)

@@ -45,7 +45,9 @@ struct HarmonicOptions {
   /// (a direct factorization over T has none: then inverse iteration with T solves).
   bool estimate_condition = true;
   int condition_iterations = 12;  ///< Lanczos steps for λmax (one product with L each)
-  int condition_solves = 4;       ///< Lanczos steps on L⁻¹ for λmin (one double solve each)
+  /// Lanczos steps on L⁻¹ for λmin (one double solve each). 2 agree with 8 to 5 digits on the
+  /// pretzels (bench/RESULTS.md); each costs about a third of the 2g-column harmonic solve.
+  int condition_solves = 2;
   /// Called at the end of each numeric stage ("factor", "solves", "condition"; and "geometry"
   /// by compute_period_matrices) with the seconds that stage took; empty: silent.
   std::function<void(std::string_view stage, double seconds)> progress;
