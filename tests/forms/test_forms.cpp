@@ -230,6 +230,41 @@ TEST_CASE("closed coordinates: star_wedge_matrix in double and 256-bit MPFR equa
   }
 }
 
+TEST_CASE("condition estimate: Lanczos lambda_min is an upper estimate of the pinned Laplacian's smallest eigenvalue, lambda_max a lower one") {
+  // proofs/error-bounds.md §1 "Which λ2": Ritz values of compressions interlace. Against the dense
+  // eigenvalues of the pinned Laplacian, with the default 2 solves and 12 products.
+  for (int bump : {0, 1}) {
+    auto t = test::torus_of_revolution<double>(14, 9, 2.5, 1, bump ? Diagonals::random : Diagonals::main, 0.15 * bump, 2);
+    Geometry<double> g = compute_geometry(t.complex, t.sq_lengths);
+    auto hf = harmonic_projection(t.complex, g, t.cochains);
+    WeightedLaplacian<double> L = make_laplacian(t.complex, g, 0);
+    const int n = L.num_vertices;
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+    for (std::size_t e = 0; e < L.edges.size(); ++e) {
+      const int u = L.edges[e][0], v = L.edges[e][1];
+      A(u, u) += L.weights[e];
+      A(v, v) += L.weights[e];
+      A(u, v) -= L.weights[e];
+      A(v, u) -= L.weights[e];
+    }
+    Eigen::MatrixXd P(n - 1, n - 1);
+    for (int i = 0, r = 0; i < n; ++i) {
+      if (i == L.pinned) continue;
+      for (int j = 0, c = 0; j < n; ++j)
+        if (j != L.pinned) P(r, c++) = A(i, j);
+      ++r;
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P, Eigen::EigenvaluesOnly);
+    const double mu1 = es.eigenvalues()(0), top = es.eigenvalues()(n - 2);
+    MESSAGE("lambda_min " << hf.lambda_min << " vs " << mu1 << ", lambda_max " << hf.lambda_max << " vs " << top);
+    CHECK(hf.lambda_min >= mu1 * (1 - 1e-12));
+    CHECK(hf.lambda_min <= mu1 * (1 + 1e-3));
+    CHECK(hf.lambda_max <= top * (1 + 1e-12));
+    CHECK(hf.lambda_max >= 0.5 * top);
+    CHECK(hf.condition_estimate == doctest::Approx(hf.lambda_max / hf.lambda_min));
+  }
+}
+
 TEST_CASE("star-wedge: the 3-4-5 worked example of proofs/star-wedge.md") {
   // l0² = 16, l1² = 9, l2² = 25, A = 6; closed cochain of g = (1, 0) on e0=(4,0), e1=(0,3), e2=(-4,-3).
   auto P = star_wedge_form<double>(16, 9, 25, 6, StarWedgeForm::published);
