@@ -106,18 +106,32 @@ DenseMatrixT<T> energy_matrix(const std::vector<T>& weights, const DenseMatrixT<
   const Eigen::Index K = forms.cols();
   DenseMatrixT<T> H = DenseMatrixT<T>::Zero(K, K);
   if constexpr (is_mpfr<T>) {
-    // Row k of H on one thread: t = w_e h_k(e), H_kl += t h_l(e) (fma), e in order.
+    // Edges in at most 64 fixed blocks; in a block t_k = w_e h_k(e), P_kl += t_k h_l(e) (fma, k <= l),
+    // e in order; the partials then added in block order: balanced over the threads, and the bits
+    // do not depend on the thread count.
     const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
-    parallel_for(static_cast<int>(K), harmonic_threads(), [&](int k) {
-      mpfr_t t;
-      mpfr_init2(t, prec);
-      for (Eigen::Index e = 0; e < forms.rows(); ++e) {
-        mpfr_mul(t, weights[e].backend().data(), forms(e, k).backend().data(), MPFR_RNDN);
-        for (Eigen::Index l = k; l < K; ++l)
-          mpfr_fma(H(k, l).backend().data(), t, forms(e, l).backend().data(), H(k, l).backend().data(), MPFR_RNDN);
+    const int E = static_cast<int>(forms.rows()), blocks = std::max(1, std::min(64, E));
+    std::vector<CompactMpfrArray> partial(blocks);
+    parallel_for(blocks, harmonic_threads(), [&](int b) {
+      CompactMpfrArray P(static_cast<std::size_t>(K * K), prec), t(static_cast<std::size_t>(K), prec);
+      const int e0 = static_cast<int>(static_cast<long long>(E) * b / blocks);
+      const int e1 = static_cast<int>(static_cast<long long>(E) * (b + 1) / blocks);
+      for (int e = e0; e < e1; ++e) {
+        for (Eigen::Index k = 0; k < K; ++k)
+          mpfr_mul(t.ptr(k), weights[e].backend().data(), forms(e, k).backend().data(), MPFR_RNDN);
+        for (Eigen::Index k = 0; k < K; ++k)
+          for (Eigen::Index l = k; l < K; ++l) {
+            mpfr_ptr p = P.ptr(static_cast<std::size_t>(k * K + l));
+            mpfr_fma(p, t.ptr(k), forms(e, l).backend().data(), p, MPFR_RNDN);
+          }
       }
-      mpfr_clear(t);
+      partial[b] = std::move(P);
     });
+    for (int b = 0; b < blocks; ++b)
+      for (Eigen::Index k = 0; k < K; ++k)
+        for (Eigen::Index l = k; l < K; ++l)
+          mpfr_add(H(k, l).backend().data(), H(k, l).backend().data(), partial[b].ptr(static_cast<std::size_t>(k * K + l)),
+                   MPFR_RNDN);
   } else {
     for (Eigen::Index e = 0; e < forms.rows(); ++e)
       for (Eigen::Index k = 0; k < K; ++k) {
