@@ -39,13 +39,13 @@ int block_begin(int n, int blocks, int b) { return static_cast<int>(static_cast<
 Geometry<Mpfr> compute_geometry_mpfr(const Complex& complex, const std::vector<Mpfr>& sq) {
   const int F = complex.num_faces(), E = complex.num_edges();
   const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
-  Geometry<Mpfr> g;
-  g.sq_length = sq;
-  g.area.resize(F);
-  g.cot.resize(3 * static_cast<size_t>(F));
-  g.weight.assign(E, Mpfr(0));
   const int blocks = std::max(1, std::min(kBlocks, F));
   const int threads = resolved_threads(SolverOptions{});
+  Geometry<Mpfr> g;
+  g.sq_length = make_mpfr_vector(sq.size(), threads, &sq);
+  g.area = make_mpfr_vector(static_cast<std::size_t>(F), threads);
+  g.cot = make_mpfr_vector(3 * static_cast<std::size_t>(F), threads);
+  g.weight = make_mpfr_vector(static_cast<std::size_t>(E), threads);
   CompactMpfrArray sides(static_cast<std::size_t>(E), prec);
   parallel_for(std::max(1, std::min(kBlocks, E)), threads, [&](int b) {
     const int n = std::max(1, std::min(kBlocks, E));

@@ -40,4 +40,10 @@ class CompactMpfrArray {
   std::vector<__mpfr_struct> headers_;  ///< [size] mpfr_t headers pointing into pool_
 };
 
+/// `n` Boost numbers at the current MPFR precision: zeros, or copies of `copy_of` (n entries) when
+/// given. Built in fixed blocks on `threads` threads and moved into one vector, so the n
+/// allocations (the bulk of the cost at millions of numbers) run in parallel; the values do not
+/// depend on the thread count.
+std::vector<Mpfr> make_mpfr_vector(std::size_t n, int threads, const std::vector<Mpfr>* copy_of = nullptr);
+
 }  // namespace pm
