@@ -193,7 +193,11 @@ template <class T>
 std::vector<T> squared_lengths(const Surface& surface) {
   const Complex& c = surface.complex;
   const int E = c.num_edges();
-  std::vector<T> out(E);
+  std::vector<T> out;
+  if constexpr (std::is_same_v<T, Mpfr>)
+    out = make_mpfr_vector(static_cast<std::size_t>(E), resolved_threads(SolverOptions{}));
+  else
+    out.resize(E);
   if constexpr (std::is_same_v<T, Mpfr>) {
     if (surface.embedded()) {
       // Raw MPFR, edges in parallel: d = q_k − p_k (both converted as T(x)), s = Σ d² in k order.
