@@ -44,12 +44,20 @@ WeightedLaplacian<T> make_laplacian(const Complex& complex, const Geometry<T>& g
   WeightedLaplacian<T> L;
   L.num_vertices = complex.num_vertices;
   L.pinned = pinned;
-  for (int e = 0; e < complex.num_edges(); ++e) {
+  const int E = complex.num_edges();
+  L.edges.reserve(E);
+  for (int e = 0; e < E; ++e) {
     int u = complex.edge_tail(e), v = complex.edge_head(e);
-    if (u == v) continue;
-    L.edges.push_back({u, v});
-    L.weights.push_back(geometry.weight[e]);
+    if (u != v) L.edges.push_back({u, v});
   }
+  if constexpr (is_mpfr<T>)
+    if (static_cast<int>(L.edges.size()) == E) {  // no loops: every weight, copied in parallel
+      L.weights = make_mpfr_vector(static_cast<std::size_t>(E), harmonic_threads(), &geometry.weight);
+      return L;
+    }
+  L.weights.reserve(L.edges.size());
+  for (int e = 0; e < E; ++e)
+    if (complex.edge_tail(e) != complex.edge_head(e)) L.weights.push_back(geometry.weight[e]);
   return L;
 }
 
