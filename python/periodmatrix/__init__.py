@@ -16,6 +16,7 @@ library computes, so threads analyse in parallel.
 """
 
 import json as _json
+import math as _math
 import numbers as _numbers
 import os as _os
 from fractions import Fraction as _Fraction
@@ -438,11 +439,21 @@ def _rational_text(x, name):
     raise TypeError(f"{name} must be a number or exact text such as '1/2'")
 
 
+def _is_infinity(g):
+    return (isinstance(g, str) and g.strip().lower() in ("inf", "infinity")) or (
+        isinstance(g, float) and _math.isinf(g))
+
+
 def _groups(value, per_group, name):
+    """Number groups from the CLI's "x,y;x,y" text or a list; for branch points "inf" (or
+    float("inf")) is the point at infinity, passed on as (inf, 0)."""
     if isinstance(value, str):  # the CLI's "x,y,r;x,y,r"
-        return [[float(t) for t in g.split(",")] for g in value.split(";") if g.strip()]
+        value = [g if _is_infinity(g) else g.split(",") for g in value.split(";") if g.strip()]
     groups = []
     for g in value:
+        if name == "branch" and _is_infinity(g):
+            groups.append([_math.inf, 0.0])
+            continue
         if isinstance(g, complex):
             g = (g.real, g.imag)
         groups.append([float(t) for t in g])
@@ -452,9 +463,12 @@ def _groups(value, per_group, name):
 def generate(kind, **params):
     """A reference surface of `periodmatrix generate KIND` (README "Commands"), with the CLI's
     parameter names (tau_re or "tau-re", n, m, jitter, seed, shear, diagonals, R, r, genus,
-    resolution, r1, r2, refine, grading, holes=[(x, y, r), ...], branch=[(x, y) or complex, ...])
-    and defaults. Returns (V, F) for embedded kinds, an IntrinsicMesh for intrinsic ones
-    (flat-torus, one-vertex-torus, octagon, hyperelliptic); analyze accepts either."""
+    resolution, r1, r2, refine, grading, holes=[(x, y, r), ...], branch=[(x, y) or complex or
+    "inf", ...] or the CLI's text "x,y;...;inf", faces, sheets, exponents=[a1, ...]) and defaults.
+    hyperelliptic with faces= is the spherical cover of `generate hyperelliptic --faces N`
+    (without it, the flat cover of resolution=); cyclic (sheets=, faces=, branch=, exponents=) is
+    `generate cyclic`. Returns (V, F) for embedded kinds, an IntrinsicMesh for intrinsic ones
+    (flat-torus, one-vertex-torus, octagon, hyperelliptic, cyclic); analyze accepts either."""
     if not isinstance(kind, str):
         raise TypeError("kind must be a str")
     p = {}
@@ -466,7 +480,14 @@ def generate(kind, **params):
             value = _groups(value, 3, key)
         elif key == "branch":
             value = _groups(value, 2, key)
-        elif key in ("n", "m", "seed", "shear", "genus", "resolution", "refine"):
+        elif key == "exponents":
+            if isinstance(value, str):
+                value = [int(t) for t in value.split(",")]
+            value = list(value)
+            if any(isinstance(v, bool) or not isinstance(v, _numbers.Integral) for v in value):
+                raise TypeError("exponents must be ints")
+            value = [int(v) for v in value]
+        elif key in ("n", "m", "seed", "shear", "genus", "resolution", "refine", "faces", "sheets"):
             if isinstance(value, bool) or not isinstance(value, _numbers.Integral):
                 raise TypeError(f"{key} must be an int")
             value = int(value)

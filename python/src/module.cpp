@@ -292,6 +292,9 @@ struct Params {
     if (!has(k)) return dflt;
     py::object v = d[k];
     if (!py::isinstance<py::int_>(v)) throw pm::Error(pm::ErrorCode::usage, "parameter needs an integer", k);
+    const py::int_ big(v);
+    if (py::int_(big) > py::int_(2147483647) || py::int_(big) < py::int_(-2147483647))
+      throw pm::Error(pm::ErrorCode::usage, "parameter out of range", k);
     return py::cast<int>(v);
   }
   std::string text(const char* k, const std::string& dflt) { return has(k) ? py::cast<std::string>(d[k]) : dflt; }
@@ -360,8 +363,21 @@ std::vector<std::vector<double>> number_groups(py::handle groups, size_t per_gro
   return out;
 }
 
+/// branch=[(x, y), ...] as points of the sphere: a group (inf, 0), as Python's generate writes
+/// "inf", is the point at infinity.
+std::vector<pm::SpherePoint> sphere_points(Params& a, py::dict params) {
+  std::vector<pm::SpherePoint> out;
+  if (!a.has("branch")) return out;
+  for (const auto& g : number_groups(params["branch"], 2, "branch")) {
+    if (std::isinf(g[0])) out.push_back(pm::SpherePoint{{0, 0}, true});
+    else out.push_back(pm::SpherePoint{{g[0], g[1]}, false});
+  }
+  return out;
+}
+
 /// The generators of `periodmatrix generate KIND`, with the CLI's parameter names (without the
-/// dashes) and defaults. holes: [(x, y, r), ...]; branch: [(x, y), ...].
+/// dashes) and defaults. holes: [(x, y, r), ...]; branch: [(x, y), ...] (∞ as (inf, 0)); hyperelliptic with
+/// faces= is the spherical cover of `generate hyperelliptic --faces`, without it the flat one of --resolution.
 py::object generate(const std::string& kind, py::dict params) {
   Params a{params, {}};
   pm::Surface s;
@@ -413,17 +429,39 @@ py::object generate(const std::string& kind, py::dict params) {
     }
     const int res = a.integer("resolution", 24);
     run([&] { return pm::disk_with_holes(holes, res); });
+  } else if (kind == "hyperelliptic" && a.has("faces")) {
+    // The CLI's `generate hyperelliptic --branch ... --faces N`: the spherical cover (∞ allowed).
+    const std::vector<pm::SpherePoint> branch = sphere_points(a, params);
+    const long long faces = a.integer("faces", 0);
+    run([&] { return pm::hyperelliptic_sphere_cover(branch, faces); });
   } else if (kind == "hyperelliptic") {
     std::vector<std::complex<double>> branch;
-    if (a.has("branch"))
-      for (const auto& g : number_groups(params["branch"], 2, "branch")) branch.emplace_back(g[0], g[1]);
+    for (const pm::SpherePoint& p : sphere_points(a, params)) {
+      if (p.infinite) throw pm::Error(pm::ErrorCode::usage, "infinity as a branch point needs faces= (the spherical cover)", "branch");
+      branch.push_back(p.x);
+    }
     const int res = a.integer("resolution", 16);
     const double grading = a.number("grading", 1.0);
     run([&] { return pm::hyperelliptic_cover(branch, res, grading); });
+  } else if (kind == "cyclic") {
+    // The CLI's `generate cyclic --sheets N --branch ... [--exponents ...] --faces F`.
+    if (!a.has("sheets") || !a.has("faces")) throw pm::Error(pm::ErrorCode::usage, "cyclic needs sheets= and faces=", kind);
+    const int sheets = a.integer("sheets", 2);
+    const long long faces = a.integer("faces", 0);
+    std::vector<int> exponents;
+    if (a.has("exponents")) {
+      for (py::handle x : params["exponents"]) {
+        if (!py::isinstance<py::int_>(x)) throw pm::Error(pm::ErrorCode::usage, "exponents need integers", "exponents");
+        exponents.push_back(py::cast<int>(x));
+        if (exponents.size() > 200) throw pm::Error(pm::ErrorCode::usage, "too many exponents", "exponents");
+      }
+    }
+    const std::vector<pm::SpherePoint> branch = sphere_points(a, params);
+    run([&] { return pm::cyclic_sphere_cover(pm::cyclic_curve(branch, exponents, sheets), faces); });
   } else {
     throw pm::Error(pm::ErrorCode::usage,
                     "unknown surface kind (flat-torus, one-vertex-torus, torus, genus, default, annulus, disk-holes, "
-                    "octagon, hyperelliptic)",
+                    "octagon, hyperelliptic, cyclic)",
                     kind);
   }
   return surface_value(s);

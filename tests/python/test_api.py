@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import periodmatrix
-from conftest import DATA, act, cli_json, reduced_tau, run_cli, symplectic_J
+from conftest import CLI, DATA, act, cli_json, reduced_tau, run_cli, symplectic_J
 
 TAU = 0.3 + 1.7j
 
@@ -197,6 +197,8 @@ def test_generated_intrinsic_mesh_equals_the_cli_file(meshes):
     ("annulus", {"n": 3, "m": 12}, 0), ("octagon", {"refine": 0}, 2),
     ("disk-holes", {"holes": [(0.0, 0.0, 0.3)], "resolution": 8}, 0),
     ("hyperelliptic", {"branch": [(-1, 0), (-0.3, 0.2), (0.4, 0), (1, 0.1)], "resolution": 6}, 1),
+    ("hyperelliptic", {"branch": [(0, 0), (1, 0), (-1, 0), (0, 1), (0, -1), "inf"], "faces": 1500}, 2),
+    ("cyclic", {"sheets": 3, "branch": [(0, 0), (1, 0), (-1, 0), (0, 1)], "faces": 1500}, 3),
 ])
 def test_generate_kinds(kind, params, genus):
     mesh = periodmatrix.generate(kind, **params)
@@ -207,6 +209,36 @@ def test_generate_kinds(kind, params, genus):
     assert np.array_equal(a.intersection_matrix, symplectic_J(g)) or g == 0
     if g:
         assert np.linalg.eigvalsh(a.omega.imag).min() > 0
+
+
+@pytest.mark.parametrize("kind,cli,params", [
+    ("hyperelliptic", ["--branch", "0,0;1,0;-1,0;0,1;0,-1;inf", "--faces", 2000],
+     {"branch": "0,0;1,0;-1,0;0,1;0,-1;inf", "faces": 2000}),
+    ("cyclic", ["--sheets", 7, "--branch", "0,0;1,0", "--exponents", "1,2", "--faces", 2000],
+     {"sheets": 7, "branch": [(0, 0), (1, 0)], "exponents": [1, 2], "faces": 2000}),
+])
+def test_generated_branched_cover_equals_the_cli_file(tmp_path, kind, cli, params):
+    if not CLI.exists():
+        pytest.skip(f"CLI not built at {CLI}")
+    path = tmp_path / f"{kind}.pmi"
+    run_cli("generate", kind, *cli, "-o", path)
+    [a] = periodmatrix.analyze(periodmatrix.generate(kind, **params))
+    [b] = periodmatrix.analyze(str(path))
+    assert a.omega_decimal == b.omega_decimal and a.genus == b.genus == (2 if kind == "hyperelliptic" else 3)
+
+
+def test_generate_branched_cover_errors():
+    with pytest.raises(periodmatrix.Error) as e:  # infinity needs the spherical cover
+        periodmatrix.generate("hyperelliptic", branch=[(0, 0), (1, 0), (2, 0), "inf"], resolution=4)
+    assert e.value.code == "usage"
+    with pytest.raises(periodmatrix.Error):  # cyclic needs sheets= and faces=
+        periodmatrix.generate("cyclic", branch=[(0, 0), (1, 0), (2, 0)], faces=1000)
+    with pytest.raises(periodmatrix.Error):  # gcd(a, n) = 1 at every branch point (cyclic_curve)
+        periodmatrix.generate("cyclic", sheets=4, branch=[(0, 0), (1, 0), (2, 0)], exponents=[2, 1, 1], faces=1000)
+    with pytest.raises(periodmatrix.Error):
+        periodmatrix.generate("hyperelliptic", branch="0,0;1,0;2,0", faces=2**40)
+    with pytest.raises(TypeError):
+        periodmatrix.generate("cyclic", sheets=3, branch=[(0, 0), (1, 0), (2, 0)], exponents=[1.5], faces=1000)
 
 
 def test_generate_rejects_unknown_kind_and_parameter():
