@@ -322,7 +322,8 @@ typename RefinementSolver<T>::Matrix RefinementSolver<T>::solve_mpfr_block(const
           }
           s.inner_active = continue_inner(s.inner_start, s.inner_norm, norm, s.inner_bits_needed);
           s.inner_norm = norm;
-        });      }
+        });
+      }
       parallel_for(static_cast<int>(active.size()), threads, [&](int j) {
         Column& s = col[active[j]];
         mpfr_t t;

@@ -121,13 +121,9 @@ LaplacianOperator<T>::LaplacianOperator(const WeightedLaplacian<T>& L)
 
 template <class T>
 std::vector<double> LaplacianOperator<T>::weights_double() const {
+  if constexpr (is_mpfr<T>) return weight_hi_;  // the high parts are the weights rounded to double
   std::vector<double> w(edges_.size());
-  for (std::size_t e = 0; e < edges_.size(); ++e) {
-    if constexpr (is_mpfr<T>)
-      w[e] = mpfr_get_d(mpfr_weights_.ptr(e), MPFR_RNDN);
-    else
-      w[e] = to_double(weights_[e]);
-  }
+  for (std::size_t e = 0; e < edges_.size(); ++e) w[e] = to_double(weights_[e]);
   return w;
 }
 
