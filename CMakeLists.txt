@@ -75,6 +75,16 @@ if(PM_APP_SOURCES)
   add_executable(periodmatrix_cli ${PM_APP_SOURCES})
   set_target_properties(periodmatrix_cli PROPERTIES OUTPUT_NAME periodmatrix)
   target_link_libraries(periodmatrix_cli PRIVATE periodmatrix)
+  # The CLI carries MPFR and GMP statically (the same Debian version as the shared libraries): an
+  # MPFR call then needs no PLT jump and no global-dynamic TLS lookup of MPFR's flags, -7 % CPU at
+  # 256 bits (bench/RESULTS.md, session 5). Whole archives, so that every MPFR/GMP symbol (those
+  # FLINT/Arb call as well) resolves to this one copy. PM_STATIC_MPFR=OFF links them shared.
+  option(PM_STATIC_MPFR "link the periodmatrix CLI against libmpfr.a and libgmp.a when they exist" ON)
+  find_library(PM_MPFR_ARCHIVE NAMES libmpfr.a)
+  find_library(PM_GMP_ARCHIVE NAMES libgmp.a)
+  if(PM_STATIC_MPFR AND PM_MPFR_ARCHIVE AND PM_GMP_ARCHIVE)
+    target_link_libraries(periodmatrix_cli PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${PM_MPFR_ARCHIVE},${PM_GMP_ARCHIVE}>")
+  endif()
   install(TARGETS periodmatrix_cli RUNTIME DESTINATION bin)
 endif()
 
