@@ -499,11 +499,13 @@ Surface cyclic_sphere_cover(const CyclicCurve& input, int coarse_vertices, int s
   // Nested subdivision: 2^K segments per coarse edge; each point computed once.
   const int n = 1 << subdivisions;
   std::vector<V3> fine = pts;
-  // Points placed in a zeta fan keep their exact coordinate in the branch point's chart.
+  // Points placed in a zeta fan keep their exact coordinate in the branch point's chart. Every
+  // branch point (any n) has coordinate exactly 0 in its own chart: computed from its 3-vector
+  // it is ~1e-17, whose n-th root displaces the branch vertex by ~1e-17^(1/n) in zeta at every
+  // level (3e-9 for n = 2), a bias of the limit (proofs/reference-surfaces.md §8 S5).
   std::vector<int> fine_chart(pts.size(), -1);
   std::vector<Cx> fine_z(pts.size());
-  if (zeta_fans)
-    for (int k = 0; k < B; ++k) fine_chart[k] = k, fine_z[k] = 0;
+  for (int k = 0; k < B; ++k) fine_chart[k] = k, fine_z[k] = 0;
   std::map<std::array<int, 3>, int> edge_point;  // (lower vertex, upper vertex, steps from lower)
   std::vector<std::array<int, 3>> fine_faces;
   std::map<std::pair<int, int>, int> fine_shift;
