@@ -221,6 +221,10 @@ ExtrapolationResult<T> extrapolate(const std::vector<ExtrapolationLevel<T>>& inp
   T est = 0;
   if (m >= 1) est = std::max(est, max_entry_difference(out.omega, A[m - 1].back()));
   if (A[m].size() >= 2) est = std::max(est, max_entry_difference(out.omega, A[m][A[m].size() - 2]));
+  // Every level used (given orders, m = n - 1): no coarser window of column m; the change between
+  // the two finest windows of column m - 1 stands in for it (proofs/extrapolation.md §4, E5).
+  else if (m >= 1 && A[m - 1].size() >= 2)
+    est = std::max(est, max_entry_difference(A[m - 1].back(), A[m - 1][A[m - 1].size() - 2]));
   if (m == 0) est = max_entry_difference(raw[n - 1], raw[n - 2]);
   const T rounding = T(1000) * unit_roundoff<T>() * max_abs(out.omega) * out.weight_sum;
   out.error_estimate = est + rounding;

@@ -49,7 +49,8 @@ template <class T>
 struct ExtrapolationResult {
   ComplexMatrix<T> omega;          ///< the extrapolated limit, in the finest level's basis
   /// max_ij |Ω_ij − Ω*_ij| estimate: the largest change of the final extrapolant against the one
-  /// with one term fewer and against the window one level coarser, plus a rounding term.
+  /// with one term fewer and against the window one level coarser (when every level is used: the
+  /// change between the two finest windows with one term fewer, E5), plus a rounding term.
   T error_estimate = 0;
   std::vector<double> orders;      ///< the orders used
   bool orders_estimated = false;

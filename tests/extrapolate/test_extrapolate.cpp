@@ -62,7 +62,7 @@ std::vector<ExtrapolationLevel<double>> synthetic(int n, double p1, double p2, d
 
 }  // namespace
 
-TEST_CASE("extrapolate: an exact h^2, h^4, h^6 expansion is removed, in any bases; orders estimated") {
+TEST_CASE("extrapolate: an exact h^2, h^4, h^6 expansion is removed, in any bases, orders estimated") {
   auto levels = synthetic(5, 2, 4, 6, 0.05);
   // Each coarser level in its own symplectic basis: Omega_i' = P_i . Omega_i.
   std::vector<IntMatrix> P = {upper(1, 0, -1) * lower(0, 1, 0), lower(1, 1, 2), upper(0, 1, 0), lower(-1, 0, 1) * upper(2, 0, 0)};
@@ -152,4 +152,25 @@ TEST_CASE("extrapolate: an order resting on one observation that breaks the prog
   CHECK(r6.orders[2] == 6.0);
   CHECK(r6.notes.empty());
   CHECK(max_diff(r6.omega, kLimit) < 1e-12);
+}
+
+TEST_CASE("extrapolate: when the given orders use every level, the estimate still has a coarser window (E5)") {
+  // True orders 2, 4.2, 6 on four levels, orders 2, 4, 6 given: the final extrapolant uses all four
+  // levels, so its column has no coarser window. The change against one term fewer alone (the
+  // estimate before E5) is half the error here and the data are not flagged; the spread of the
+  // previous column's two windows covers it.
+  auto levels = synthetic(4, 2, 4.2, 6, 0.03);
+  ExtrapolationOptions o;
+  o.orders = {2, 4, 6};
+  ExtrapolationResult<double> r = extrapolate(levels, o);
+  o.orders = {2, 4};
+  ExtrapolationResult<double> fewer = extrapolate(std::vector<ExtrapolationLevel<double>>(levels.begin() + 1, levels.end()), o);
+  const double err = max_diff(r.omega, kLimit), one_term_fewer = max_diff(r.omega, fewer.omega);
+  CAPTURE(err);
+  CAPTURE(one_term_fewer);
+  CAPTURE(r.error_estimate);
+  REQUIRE(r.orders.size() == 3);
+  CHECK(r.reliable);
+  CHECK(one_term_fewer < err);
+  CHECK(r.error_estimate >= err);
 }
