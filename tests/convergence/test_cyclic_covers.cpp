@@ -45,7 +45,7 @@ TEST_CASE("cyclic cover, rigid curves: y^3 = x (x - 1) and y^3 = x^3 - 1 have ta
     }
 }
 
-TEST_CASE("cyclic cover, rigid curves: Klein quartic and y^5 = x (x - 1) agree across resolutions; y^2 = x^5 - 1 converges to the latter at order >= 1.9") {
+TEST_CASE("cyclic cover, rigid curves: Klein quartic and y^5 = x (x - 1) agree across resolutions, y^2 = x^5 - 1 converges to the latter at order >= 1.9") {
   // Three branch points: the curve has no moduli, and the discrete period matrix is the fixed
   // point of the deck transformation's symplectic action (C5), whatever the mesh.
   const CyclicCurve klein = cyclic_curve(points({C(0, 0), C(1, 0)}), {1, 2}, 7);
@@ -78,7 +78,7 @@ TEST_CASE("cyclic cover, rigid curves: Klein quartic and y^5 = x (x - 1) agree a
   CHECK(distance(k2, ref) < 1e-11);
 }
 
-TEST_CASE("cyclic cover: the Fermat quartic two ways (4th roots of unity; 0, 1, -1, inf) converge together at order >= 1.9") {
+TEST_CASE("cyclic cover: the Fermat quartic two ways (4th roots of unity, and 0, 1, -1, inf) converge together at order >= 1.9") {
   // y^4 = 1 - x^4 and y^4 = x (x^2 - 1) are the same curve (C6): their meshes differ, their
   // discrete period matrices converge to one limit. 40 coarse vertices: Fibonacci neighbourhoods
   // of the branch points; 80: the hexagon fans of C7.

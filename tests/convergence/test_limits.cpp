@@ -115,7 +115,53 @@ TEST_CASE("sphere cover, genus 2: the Bolza curve (inf a branch point) at order 
   CHECK(err[2] < 1e-4);
 }
 
-TEST_CASE("extrapolation: tori of revolution to their exact modulus; the estimate covers the error") {
+TEST_CASE("sphere covers, genus 2: a nested family's limit is 100x closer to Sage than its finest level, the estimate covers the error") {
+  // y^2 = x^6 - 1 (sixth roots of unity: branch points whose chart frame is inexact, §8 S5) on 295
+  // coarse vertices, K = 0..3 (1172 .. 75008 faces), orders 2, 3, 4 given; the Bolza curve on the
+  // same sizes, orders estimated (2, 3). Measured factors 700 and 200. proofs/extrapolation.md, bench/RESULTS.md
+  // "Higher-genus limits to 1e-10" (the same families to 1.2M faces reach 2e-11).
+  const std::string path = std::string(PM_SHARED_DIR) + "/reference/riemann_matrices.json";
+  if (!std::filesystem::exists(path)) {
+    MESSAGE("skipped: " << path << " is absent");
+    return;
+  }
+  struct Case {
+    std::string name;
+    std::vector<SpherePoint> b;
+    int coarse;
+    std::vector<double> orders;
+  };
+  std::vector<SpherePoint> x6;
+  for (int k = 0; k < 6; ++k) x6.push_back({std::polar(1.0, pi * k / 3)});
+  const std::vector<Case> cases = {{"g2_x6_minus_1", x6, 295, {2, 3, 4}},
+                                   {"g2_bolza", {{{0, 0}}, {{1, 0}}, {{-1, 0}}, {{0, 1}}, {{0, -1}}}, 295, {}}};
+  const auto curves = read_reference_curves(path);
+  for (const Case& cs : cases) {
+    CAPTURE(cs.name);
+    ComplexMatrix<double> ref;
+    for (const ReferenceCurve& c : curves)
+      if (c.name == cs.name) ref = period_matrix_from_text<double>(c.riemann_matrix);
+    REQUIRE(ref.re.rows() == 2);
+    std::vector<ExtrapolationLevel<double>> levels;
+    for (int K = 0; K <= 3; ++K) {
+      Surface s = hyperelliptic_sphere_cover(cs.b, cs.coarse, K);
+      levels.push_back({"K" + std::to_string(K), s.complex.num_faces(), omega_of(s), IntMatrix()});
+    }
+    ExtrapolationOptions o;
+    o.orders = cs.orders;
+    ExtrapolationResult<double> x = extrapolate(levels, o);
+    const double raw = entry_error(levels.back().omega, ref), extrapolated = entry_error(x.omega, ref);
+    CAPTURE(raw);
+    CAPTURE(extrapolated);
+    CAPTURE(x.error_estimate);
+    CHECK(extrapolated < 0.01 * raw);
+    CHECK(x.error_estimate >= extrapolated);
+    CHECK(x.reliable);
+    if (cs.orders.empty()) CHECK(x.orders == std::vector<double>{2, 3});
+  }
+}
+
+TEST_CASE("extrapolation: tori of revolution to their exact modulus, the estimate covers the error") {
   // Levels 8x4 .. 64x32 (<= 4096 faces), R/r = 2 and 3, and a Mobius-inverted image (R/r = 2).
   struct Case {
     double R, r;

@@ -120,7 +120,7 @@ TEST_CASE("cyclic cover: the metric is smooth (angle sums -> 2 pi at second orde
   }
 }
 
-TEST_CASE("cyclic cover: total area converges at second order; nested plan; deterministic") {
+TEST_CASE("cyclic cover: total area converges at second order, nested plan, deterministic") {
   CyclicCurve fermat = cyclic_curve(roots_of_unity(4), {}, 4);
   std::vector<double> area;
   for (int K = 1; K <= 4; ++K) {

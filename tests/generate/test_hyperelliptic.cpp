@@ -48,7 +48,7 @@ TEST_CASE("hyperelliptic cover: genus (#branch - 2) / 2, 4 pi at branch points, 
     }
 }
 
-TEST_CASE("hyperelliptic cover: deterministic; argument checks") {
+TEST_CASE("hyperelliptic cover: deterministic, argument checks") {
   using C = std::complex<double>;
   std::vector<C> b = {C(-1, 0), C(-0.2, 0.1), C(0.3, -0.4), C(1, 0.2)};
   CHECK(same_surface_arrays(hyperelliptic_cover(b, 8, 1.5), hyperelliptic_cover(b, 8, 1.5)));

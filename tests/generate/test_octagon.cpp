@@ -43,7 +43,7 @@ TEST_CASE("octagon: closed genus 2, one cone point of angle 6 pi, flat elsewhere
     }
 }
 
-TEST_CASE("octagon grading shortens the edges at the cone point; deterministic") {
+TEST_CASE("octagon grading shortens the edges at the cone point, deterministic") {
   auto shortest_at_cone = [](const Surface& s) {
     auto sums = angle_sums(s.complex, s.edge_sq_lengths);
     int cone = int(std::max_element(sums.begin(), sums.end()) - sums.begin());

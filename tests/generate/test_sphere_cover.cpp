@@ -68,7 +68,7 @@ TEST_CASE("sphere cover: the metric is smooth (angle sums -> 2 pi at second orde
   }
 }
 
-TEST_CASE("sphere cover: total area converges at second order; the family is nested") {
+TEST_CASE("sphere cover: total area converges at second order, the family is nested") {
   auto b = points({C(0, 0), C(1, 0), C(2, 0), C(3, 0), C(5, 0)});
   std::vector<double> area;
   for (int K = 0; K <= 3; ++K) {
@@ -83,7 +83,7 @@ TEST_CASE("sphere cover: total area converges at second order; the family is nes
   CHECK(d3 < 0.35 * d2);
 }
 
-TEST_CASE("sphere cover: plan within 20% of the target; deterministic; argument checks") {
+TEST_CASE("sphere cover: plan within 20% of the target, deterministic, argument checks") {
   for (long long target : {200LL, 1000LL, 5000LL, 40000LL, 123456LL, 300000LL, 1000000LL}) {
     BranchedCoverPlan p = plan_branched_cover(6, target);
     CAPTURE(target);
