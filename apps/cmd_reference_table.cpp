@@ -60,10 +60,11 @@ std::vector<Entry> table() {
   auto cover = [](const std::string& branch, long long faces) {
     return Command{"generate", "hyperelliptic", "--branch", branch, "--faces", std::to_string(faces)};
   };
-  auto cover_family = [](const std::string& branch, long long faces) {
+  auto cover_family = [](const std::string& branch, long long faces, int levels = 5) {
     std::vector<Command> f;
-    for (int k = 0; k < 5; ++k)
-      f.push_back({"generate", "hyperelliptic", "--branch", branch, "--faces", std::to_string(faces), "--levels", "5", "--level", std::to_string(k)});
+    for (int k = 0; k < levels; ++k)
+      f.push_back({"generate", "hyperelliptic", "--branch", branch, "--faces", std::to_string(faces), "--levels", std::to_string(levels),
+                   "--level", std::to_string(k)});
     return f;
   };
   t.push_back({"flat-torus-0.3+1.1i", "flat torus C/(Z + tau Z), tau = 0.3 + 1.1i, 6x6 grid, jitter 0.1, random diagonals",
@@ -89,14 +90,17 @@ std::vector<Entry> table() {
   t.push_back({"octagon-bolza", "regular octagon, opposite sides glued (Bolza curve), refinement 2",
                {"generate", "octagon", "--refine", "2"}, {}, {},
                {"conformally y^2 = x^5 - x; SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g2_bolza"}});
-  t.push_back({"cover-x6-1", "y^2 = x^6 - 1, sphere cover, 2000 faces", cover(kBranchX6, 2000), cover_family(kBranchX6, 300000), {},
+  // The genus-2 and genus-3 limits to 1e-10: six levels (1172 .. 1.2M faces; the first five are the
+  // 300k family's, same coarse mesh), bench/RESULTS.md "Higher-genus limits to 1e-10".
+  t.push_back({"cover-x6-1", "y^2 = x^6 - 1, sphere cover, 2000 faces", cover(kBranchX6, 2000), cover_family(kBranchX6, 1200000, 6), {},
                {"SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g2_x6_minus_1"}});
   t.push_back({"cover-bolza", "y^2 = x^5 - x (inf a branch point), sphere cover, 2000 faces", cover(kBranchBolza, 2000),
-               cover_family(kBranchBolza, 300000), {}, {"SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g2_bolza"}});
+               cover_family(kBranchBolza, 1200000, 6), {}, {"SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g2_bolza"}});
   t.push_back({"cover-legendre-2", "y^2 = x(x - 1)(x - 2), sphere cover, 2000 faces", cover("0,0;1,0;2,0", 2000),
                cover_family("0,0;1,0;2,0", 40000), {}, {"SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g1_legendre_2"}});
-  // Cyclic covers (genus 3): y^4 = 1 - x^4 and y^7 = x (x - 1)^2. Orders 2, 3: the Fermat family's
-  // observed orders (1.62 .. 1.98, then about 3 after eliminating h^2; bench/RESULTS.md); the Klein
+  // Cyclic covers (genus 3): y^4 = 1 - x^4 and y^7 = x (x - 1)^2. Orders 2, 3, 4: the Fermat family's
+  // observed orders (1.51 .. 1.98, then 3.7, 3.2, 3.4 after eliminating h^2: estimated orders would use
+  // 3.36; six levels, bench/RESULTS.md "Higher-genus limits to 1e-10"); the Klein
   // quartic's discrete Omega is exact on every mesh (proofs/reference-surfaces.md §9 C5), so its
   // levels differ by rounding only and the orders cannot be estimated from them.
   auto cyclic = [](const std::string& sheets, const std::string& branch, const std::string& exponents, long long faces) {
@@ -105,17 +109,18 @@ std::vector<Entry> table() {
     c.insert(c.end(), {"--faces", std::to_string(faces)});
     return c;
   };
-  auto cyclic_family = [&](const std::string& sheets, const std::string& branch, const std::string& exponents, long long faces) {
+  auto cyclic_family = [&](const std::string& sheets, const std::string& branch, const std::string& exponents, long long faces,
+                           int levels = 5) {
     std::vector<Command> f;
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k < levels; ++k) {
       Command c = cyclic(sheets, branch, exponents, faces);
-      c.insert(c.end(), {"--levels", "5", "--level", std::to_string(k)});
+      c.insert(c.end(), {"--levels", std::to_string(levels), "--level", std::to_string(k)});
       f.push_back(c);
     }
     return f;
   };
   t.push_back({"cover-fermat-quartic", "Fermat quartic y^4 = 1 - x^4 (x^4 + y^4 = 1), 4-sheeted sphere cover, 2000 faces",
-               cyclic("4", kBranchFermat, "", 2000), cyclic_family("4", kBranchFermat, "", 300000), {2, 3},
+               cyclic("4", kBranchFermat, "", 2000), cyclic_family("4", kBranchFermat, "", 1200000, 6), {2, 3, 4},
                {"SageMath 9.5 RiemannSurface, 40 digits", "sage", "", "g3_fermat_quartic"}});
   t.push_back({"cover-klein-quartic", "Klein quartic y^7 = x (x - 1)^2 (x^3 y + y^3 + x = 0), 7-sheeted sphere cover, 2000 faces",
                cyclic("7", "0,0;1,0", "1,2", 2000), cyclic_family("7", "0,0;1,0", "1,2", 300000), {2, 3},
