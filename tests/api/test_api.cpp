@@ -153,7 +153,7 @@ TEST_CASE("api: parse_precision") {
   CHECK_THROWS_AS((void)parse_method("nope"), Error);
 }
 
-TEST_CASE("api: the error element is structured; renumbering uses the indices") {
+TEST_CASE("api: the error element is structured, renumbering uses the indices") {
   Error e(ErrorCode::non_manifold_edge, "three faces", ErrorElement::edge(3, 17));
   CHECK(std::string(e.what()) == "non_manifold_edge: three faces [edge (3, 17)]");
   CHECK(e.element().kind == "edge");
@@ -284,7 +284,7 @@ TEST_CASE("api: options.progress reports every stage once, in pipeline order, wi
   CHECK(analyze(default_genus2_surface(), at("double")).omega_decimal().re == a.omega_decimal().re);
 }
 
-TEST_CASE("api: to_json is the CLI's component object; the document wraps it") {
+TEST_CASE("api: to_json is the CLI's component object, the document wraps it") {
   Surface s = flat_torus(0.25, 1.5, 4, 4);
   Analysis a = analyze(s);
   std::string one = to_json(a);

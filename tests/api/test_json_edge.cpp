@@ -31,7 +31,7 @@ std::string element_of(const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("read_period_matrix_json: the three document forms; decimal text survives, bare numbers too") {
+TEST_CASE("read_period_matrix_json: the three document forms, decimal text survives, bare numbers too") {
   const std::string m = R"({"re": [["0.1234567890123456789012345678901234567891", 0.5], ["0.5", -5e-1]],
                             "im": [[1.20000000000000000000000000000000000000001, "0.3"], ["0.3", 11]]})";
   PeriodMatrixText a = read_period_matrix_json(m);
@@ -116,7 +116,7 @@ std::string reference_table_error(const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("the published reference table reads and writes back byte for byte; flat tori match their exact tau") {
+TEST_CASE("the published reference table reads and writes back byte for byte, flat tori match their exact tau") {
   const std::string path = std::string(PM_TEST_DATA_DIR) + "/../../reference/reference.json";
   const std::string text = file_text(path);
   REQUIRE(!text.empty());

@@ -301,7 +301,7 @@ TEST_CASE("double of a strip of width one (multi-edges) is a sphere") {
   CHECK(doubled == 2 * (s.complex.num_edges() - 10));  // 10 boundary edges on a 4×1 strip
 }
 
-TEST_CASE("annuli: double is a torus; adapted basis") {
+TEST_CASE("annuli: double is a torus, adapted basis") {
   SUBCASE("width one, all vertices on the boundary") {
     Surface s = grid_surface(5, 1, true, false);
     DoubledSurface d = check_double(s, 0, 2);
@@ -314,7 +314,7 @@ TEST_CASE("annuli: double is a torus; adapted basis") {
   }
 }
 
-TEST_CASE("disks with 2 and 3 holes: double genus 2 and 3; adapted basis") {
+TEST_CASE("disks with 2 and 3 holes: double genus 2 and 3, adapted basis") {
   Surface two = grid_surface(6, 6, false, false, {{1, 1}, {4, 3}}, 100);
   DoubledSurface d2 = check_double(two, 0, 3);
   CHECK(d2.double_genus == 2);

@@ -280,7 +280,7 @@ TEST_CASE("star-wedge: the 3-4-5 worked example of proofs/star-wedge.md") {
   CHECK(ep == doctest::Approx(-76.0 / 3.0).epsilon(1e-14));  // published: negative
 }
 
-TEST_CASE("flat torus: harmonic forms are du, dv; W = J; corrected star-wedge = H = Q(τ)") {
+TEST_CASE("flat torus: harmonic forms are du, dv, W = J, corrected star-wedge = H = Q(τ)") {
   struct Case { double x, y, jitter; Diagonals d; };
   for (Case cs : {Case{0.3, 1.7, 0.0, Diagonals::main}, Case{-0.4, 0.8, 0.2, Diagonals::random},
                   Case{0.9, 0.5, 0.25, Diagonals::random}, Case{0.0, 1.0, 0.3, Diagonals::anti}}) {

@@ -253,7 +253,7 @@ TEST_CASE("smith: sparse elimination and the dense routine agree on larger spars
   }
 }
 
-TEST_CASE("smith: materialize refuses large transforms; zero and empty matrices") {
+TEST_CASE("smith: materialize refuses large transforms, zero and empty matrices") {
   const SmithForm big = compute_smith_form(SparseIntMatrix(3000, 2));
   CHECK(big.rank() == 0);
   CHECK_THROWS_AS(big.materialize_U(), Error);

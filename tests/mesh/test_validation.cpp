@@ -106,7 +106,7 @@ TEST_CASE("quad faces load with triangulate, with a note") {
   CHECK(s[0].notes[0].find("triangulated 1") != std::string::npos);
 }
 
-TEST_CASE("orientation repair keeps the majority; ties keep the first face") {
+TEST_CASE("orientation repair keeps the majority, ties keep the first face") {
   // Octahedron whose face 0 is reversed: BFS from face 0 flips the 7 others, the majority rule
   // undoes that and flips face 0 alone.
   auto s = load_surfaces(broken("inconsistent_orientation.off"));
@@ -236,7 +236,7 @@ TEST_CASE("round trips: OFF, OBJ, PLY give the same complex and bitwise the same
   }
 }
 
-TEST_CASE("round trip PMI: embedded surface as exact squared lengths; intrinsic as given") {
+TEST_CASE("round trip PMI: embedded surface as exact squared lengths, intrinsic as given") {
   Surface s = grid_torus_like_disc(3);
   write_pmi(temp_path("rt.pmi"), s);
   auto r = load_surfaces(temp_path("rt.pmi"));
@@ -263,7 +263,7 @@ TEST_CASE("round trip PMI: embedded surface as exact squared lengths; intrinsic 
   CHECK(r2[0].complex.he_edge == r[0].complex.he_edge);
 }
 
-TEST_CASE("halfedges_by_edge_key is the sort by (min, max, index); build_complex_sorted glues as build_complex") {
+TEST_CASE("halfedges_by_edge_key is the sort by (min, max, index), build_complex_sorted glues as build_complex") {
   // Random triangles over few vertices (many equal keys, runs of every length).
   std::uint64_t state = 12345;
   auto next = [&](int n) {

@@ -317,7 +317,7 @@ TEST_CASE("exact: a cochain that is not closed is rejected, naming the face") {
   }
 }
 
-TEST_CASE("exact: an irregular flat torus; cochains changed by coboundaries give the same forms") {
+TEST_CASE("exact: an irregular flat torus, cochains changed by coboundaries give the same forms") {
   // Uneven rational columns and rows, τ = 1/4 + (2/3) i: the harmonic forms are the constant forms
   // ds, dt, which on this mesh are not multiples of the index steps.
   std::vector<Rational> X = {q(0), q(1, 7), q(1, 3), q(1, 2), q(4, 5)};

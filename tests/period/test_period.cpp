@@ -96,7 +96,7 @@ TEST_CASE_TEMPLATE("flat torus τ at every precision", T, double, long double, F
   CHECK(r.w_minus_j < tol);
 }
 
-TEST_CASE("Qn is symmetric positive definite and symplectic; Qn = H for symplectic H; Q(Ω) round trip") {
+TEST_CASE("Qn is symmetric positive definite and symplectic, Qn = H for symplectic H, Q(Ω) round trip") {
   std::mt19937 rng(42);
   for (int g : {1, 2, 3}) {
     Eigen::MatrixXd J = standard_symplectic<double>(g);
@@ -235,7 +235,7 @@ TEST_CASE("torus of revolution: convergence of order 2 to i r/sqrt(R²−r²), b
   CHECK(e1 < 0.02);
 }
 
-TEST_CASE("genus 0 gives empty results; wrong cochains are rejected") {
+TEST_CASE("genus 0 gives empty results, wrong cochains are rejected") {
   Complex tet = build_complex(4, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
   std::vector<double> L(tet.num_edges(), 1.0);
   auto r = compute_period_matrices<double>(tet, L, {});

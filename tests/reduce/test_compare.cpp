@@ -165,7 +165,7 @@ TEST_CASE("MPFR 256 bits: equivalence to ~1e-70") {
   }
 }
 
-TEST_CASE("genera must agree; tolerance must be positive") {
+TEST_CASE("genera must agree, tolerance must be positive") {
   CHECK_THROWS_AS(compare_period_matrices<double>(bolza_readme<double>(), scalar_tau<double>(0, 1), 1e-8),
                   Error);
   CHECK_THROWS_AS(compare_period_matrices<double>(scalar_tau<double>(0, 1), scalar_tau<double>(0, 1), 0),

@@ -8,7 +8,7 @@
 using namespace pm;
 using namespace pm::test;
 
-TEST_CASE("generators are symplectic; products and inverses are exact") {
+TEST_CASE("generators are symplectic, products and inverses are exact") {
   for (int g = 1; g <= 3; ++g) {
     CHECK(is_symplectic(symplectic_j(g)));
     CHECK(is_symplectic(quasi_inversion_transform(g)));
@@ -86,7 +86,7 @@ TEST_CASE("the action at MPFR 256 bits agrees with double and is symmetric") {
   CHECK(max_abs_difference(back, w) < Mpfr("1e-70"));
 }
 
-TEST_CASE("lattice: LLL and Minkowski reduction give unimodular transforms; minima are invariant") {
+TEST_CASE("lattice: LLL and Minkowski reduction give unimodular transforms, minima are invariant") {
   for (int g = 2; g <= 4; ++g)
     for (std::uint32_t seed = 1; seed <= 4; ++seed) {
       ComplexMatrix<double> w = random_riemann_matrix<double>(g, seed * 31);

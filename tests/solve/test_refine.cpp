@@ -337,19 +337,19 @@ TEST_CASE("refinement: double and long double reach their own rounding level") {
         1000 * condition_estimate(Ll) * to_double(unit_roundoff<long double>()));
 }
 
-TEST_CASE("refinement: an explicit tolerance is honoured; a zero right-hand side gives zero") {
-  MpfrPrecision prec(128);
+TEST_CASE("refinement: an explicit tolerance is honoured, a zero right-hand side gives zero") {
+  MpfrPrecision prec(192);
   auto L = random_graph<Mpfr>(200, 300, 9);
   SolverOptions o;
-  o.tolerance = 1e-30;
+  o.tolerance = 1e-40;
   RefinementSolver<Mpfr> s(o);
   s.factor(L);
   Mat<Mpfr> b = random_rhs<Mpfr>(200, 1, 2);
   b.conservativeResize(200, 2);
   for (int i = 0; i < 200; ++i) b(i, 1) = 0;
   Mat<Mpfr> x = s.solve(b);
-  CHECK(s.report().relative_residual <= 1e-30);
-  CHECK(s.refinement_steps()[0] >= 2);  // 1e-30 is beyond one double step
+  CHECK(s.report().relative_residual <= 1e-40);
+  CHECK(s.refinement_steps()[0] >= 2);  // 1e-40 is beyond one double-double correction (≈ 2^-106, §1b)
   CHECK(s.refinement_steps()[1] == 0);
   CHECK(max_abs<Mpfr>(x.col(1)) == 0);
 }
@@ -526,7 +526,7 @@ TEST_CASE("refinement: a double matrix that is not positive definite goes to Jac
         1000 * condition_estimate(L) * to_double(unit_roundoff<Mpfr>()));
 }
 
-TEST_CASE("threads: refinement bits do not depend on the thread count; BLAS pinned when deterministic") {
+TEST_CASE("threads: refinement bits do not depend on the thread count, BLAS pinned when deterministic") {
   MpfrPrecision prec(256);
   auto L = bumpy_torus<Mpfr>(40, 24);
   Mat<Mpfr> b = random_rhs<Mpfr>(L.num_vertices, 4, 11);

@@ -49,7 +49,7 @@ TEST_CASE_TEMPLATE("direct solver solves the pinned Laplacian", T, double, long 
   CHECK(solver->report().relative_residual < 1e-14);
 }
 
-TEST_CASE("automatic double solver: simplicial below the threshold, CHOLMOD above; both agree") {
+TEST_CASE("automatic double solver: simplicial below the threshold, CHOLMOD above, both agree") {
   auto L = ring<double>(50);
   SolverOptions opt;
   auto small = make_spd_solver<double>(opt, 50);
