@@ -44,7 +44,9 @@ struct HarmonicOptions {
   /// Lanczos estimate of λmax, λmin and cond(L pinned), in double on the solver's double factor
   /// (a direct factorization over T has none: then inverse iteration with T solves).
   bool estimate_condition = true;
-  int condition_iterations = 12;  ///< Lanczos steps for λmax (one product with L each)
+  /// Lanczos steps for λmax (one product with L each, full reorthogonalisation). 8 give κ within
+  /// 5 % of the converged value on the pretzels (bench/RESULTS.md, session 5), a lower estimate.
+  int condition_iterations = 8;
   /// Lanczos steps on L⁻¹ for λmin (one double solve each). 2 agree with 8 to 5 digits on the
   /// pretzels (bench/RESULTS.md); each costs about a third of the 2g-column harmonic solve.
   int condition_solves = 2;
