@@ -39,7 +39,7 @@ int block_begin(int n, int blocks, int b) { return static_cast<int>(static_cast<
 Geometry<Mpfr> compute_geometry_mpfr(const Complex& complex, const std::vector<Mpfr>& sq) {
   const int F = complex.num_faces(), E = complex.num_edges();
   const mpfr_prec_t prec = static_cast<mpfr_prec_t>(mpfr_precision_bits());
-  const int blocks = std::max(1, std::min(kBlocks, F));
+  const int blocks = std::max(1, std::min(kBlocks, F)), edge_blocks = std::max(1, std::min(kBlocks, E));
   const int threads = resolved_threads(SolverOptions{});
   Geometry<Mpfr> g;
   g.sq_length = make_mpfr_vector(sq.size(), threads, &sq);
@@ -47,9 +47,8 @@ Geometry<Mpfr> compute_geometry_mpfr(const Complex& complex, const std::vector<M
   g.cot = make_mpfr_vector(3 * static_cast<std::size_t>(F), threads);
   g.weight = make_mpfr_vector(static_cast<std::size_t>(E), threads);
   CompactMpfrArray sides(static_cast<std::size_t>(E), prec);
-  parallel_for(std::max(1, std::min(kBlocks, E)), threads, [&](int b) {
-    const int n = std::max(1, std::min(kBlocks, E));
-    for (int e = block_begin(E, n, b), end = block_begin(E, n, b + 1); e < end; ++e)
+  parallel_for(edge_blocks, threads, [&](int b) {
+    for (int e = block_begin(E, edge_blocks, b), end = block_begin(E, edge_blocks, b + 1); e < end; ++e)
       mpfr_sqrt(sides.ptr(e), sq[e].backend().data(), MPFR_RNDN);
   });
   std::vector<int> first_bad(blocks, std::numeric_limits<int>::max());
@@ -103,11 +102,10 @@ Geometry<Mpfr> compute_geometry_mpfr(const Complex& complex, const std::vector<M
   const int bad = *std::min_element(first_bad.begin(), first_bad.end());
   if (bad != std::numeric_limits<int>::max()) throw_degenerate(complex, sq, bad);
   sides = CompactMpfrArray();
-  parallel_for(std::max(1, std::min(kBlocks, E)), threads, [&](int b) {
-    const int n = std::max(1, std::min(kBlocks, E));
+  parallel_for(edge_blocks, threads, [&](int b) {
     mpfr_t t;
     mpfr_init2(t, prec);
-    for (int e = block_begin(E, n, b), end = block_begin(E, n, b + 1); e < end; ++e) {
+    for (int e = block_begin(E, edge_blocks, b), end = block_begin(E, edge_blocks, b + 1); e < end; ++e) {
       // w_e = (0 + cot_h/2) + cot_h'/2 for its half-edges h < h' (the generic loop's order).
       const int h0 = complex.edge_halfedge[e], h1 = complex.he_twin[h0];
       const int lo = h1 < 0 ? h0 : std::min(h0, h1), hi = h1 < 0 ? -1 : std::max(h0, h1);

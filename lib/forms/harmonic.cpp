@@ -45,19 +45,19 @@ WeightedLaplacian<T> make_laplacian(const Complex& complex, const Geometry<T>& g
   L.num_vertices = complex.num_vertices;
   L.pinned = pinned;
   const int E = complex.num_edges();
-  L.edges.reserve(E);
-  for (int e = 0; e < E; ++e) {
-    int u = complex.edge_tail(e), v = complex.edge_head(e);
-    if (u != v) L.edges.push_back({u, v});
-  }
+  std::vector<int> kept;  // the edges that are not loops
+  kept.reserve(E);
+  for (int e = 0; e < E; ++e)
+    if (complex.edge_tail(e) != complex.edge_head(e)) kept.push_back(e);
+  L.edges.reserve(kept.size());
+  for (int e : kept) L.edges.push_back({complex.edge_tail(e), complex.edge_head(e)});
   if constexpr (is_mpfr<T>)
-    if (static_cast<int>(L.edges.size()) == E) {  // no loops: every weight, copied in parallel
+    if (static_cast<int>(kept.size()) == E) {  // no loops: every weight, copied in parallel
       L.weights = make_mpfr_vector(static_cast<std::size_t>(E), harmonic_threads(), &geometry.weight);
       return L;
     }
-  L.weights.reserve(L.edges.size());
-  for (int e = 0; e < E; ++e)
-    if (complex.edge_tail(e) != complex.edge_head(e)) L.weights.push_back(geometry.weight[e]);
+  L.weights.reserve(kept.size());
+  for (int e : kept) L.weights.push_back(geometry.weight[e]);
   return L;
 }
 

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "solve/double_double.hpp"
 #include "solve/threads.hpp"
 #include "solve/cholmod_solver.hpp"
 
@@ -43,11 +44,11 @@ inline bool continue_inner(double start, double before, double now, double bits_
   return std::ceil(bits_needed / a_next) < std::ceil(bits_needed / a);
 }
 
-/// (hi, lo) += c in double-double (two_sum, then renormalised; Knuth TAOCP 4.2.2).
+/// (hi, lo) += c in double-double.
 inline void add_double(double& hi, double& lo, double c) {
-  const double s = hi + c, bb = s - hi, e = (hi - (s - bb)) + (c - bb) + lo;
-  hi = s + e;
-  lo = e - (hi - s);
+  const dd::DD s = dd::add(dd::DD{hi, lo}, c);
+  hi = s.hi;
+  lo = s.lo;
 }
 
 /// ||v||_inf of a compact MPFR vector, as an Mpfr of v's precision.

@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "solve/double_double.hpp"
 
 namespace pm {
 
@@ -21,43 +22,6 @@ void ensure_precision(Eigen::Matrix<Mpfr, Eigen::Dynamic, 1>& v, mpfr_prec_t pre
     mpfr_ptr p = v(i).backend().data();
     if (mpfr_get_prec(p) != prec) mpfr_prec_round(p, prec, MPFR_RNDN);
   }
-}
-
-// Error-free transformations and double-double arithmetic (Dekker 1971, Knuth TAOCP 4.2.2;
-// the "accurate" double-double sum of Li et al., ACM TOMS 28 (2002)). Exact in IEEE double with
-// round-to-nearest; std::fma is correctly rounded, so two_prod is exact and the bits are the same
-// on every conforming machine. This file is compiled with -ffp-contract=off (CMakeLists.txt).
-struct DD {
-  double hi, lo;
-};
-
-inline DD two_sum(double a, double b) {
-  const double s = a + b, bb = s - a;
-  return {s, (a - (s - bb)) + (b - bb)};
-}
-
-inline DD quick_two_sum(double a, double b) {  // |a| >= |b| or a = 0
-  const double s = a + b;
-  return {s, b - (s - a)};
-}
-
-inline DD two_prod(double a, double b) {
-  const double p = a * b;
-  return {p, std::fma(a, b, -p)};
-}
-
-inline DD dd_add(DD a, DD b) {
-  DD s = two_sum(a.hi, b.hi), t = two_sum(a.lo, b.lo);
-  s.lo += t.hi;
-  s = quick_two_sum(s.hi, s.lo);
-  s.lo += t.lo;
-  return quick_two_sum(s.hi, s.lo);
-}
-
-inline DD dd_mul(DD a, DD b) {
-  DD p = two_prod(a.hi, b.hi);
-  p.lo += a.hi * b.lo + a.lo * b.hi;
-  return quick_two_sum(p.hi, p.lo);
 }
 
 }  // namespace
@@ -224,12 +188,13 @@ double LaplacianOperator<T>::residual_double_double(const double* r_hi, const do
         s_hi[u] = s_lo[u] = 0;
         continue;
       }
+      using dd::DD;
       const DD du{-d_hi[u], -d_lo[u]};
       DD acc{r_hi[u], r_lo[u]};
       for (int k = row_start_[u]; k < row_start_[u + 1]; ++k) {
         const int v = row_nbr_[k], e = row_edge_[k];
-        const DD diff = dd_add(DD{d_hi[v], d_lo[v]}, du);
-        acc = dd_add(acc, dd_mul(DD{weight_hi_[e], weight_lo_[e]}, diff));
+        const DD diff = dd::add(DD{d_hi[v], d_lo[v]}, du);
+        acc = dd::add(acc, dd::mul(DD{weight_hi_[e], weight_lo_[e]}, diff));
       }
       s_hi[u] = acc.hi;
       s_lo[u] = acc.lo;

@@ -1,29 +1,17 @@
-# Every doctest title can be selected by ctest: doctest_discover_tests splits the list of titles at
-# ';' (a CMake list), so a title containing ';' becomes filters that match nothing and its test
-# "passes" without running. Titles must not contain ';' (commas are escaped and fine).
+# Every ctest entry of a doctest binary runs its case: tests/main.cpp fails a run whose --test-case
+# filter selects nothing (doctest_discover_tests splits titles at ';', and a bogus filter would
+# otherwise "pass" with no case run). Checked on test_core, next to the CLI binary.
 CLI_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$CLI_DIR/common.bash"
-ROOT="$(cd "$CLI_DIR/../.." && pwd)"
+TEST_CORE="$(dirname "$PM")/test_core"
+[ -x "$TEST_CORE" ] || skip "test_core not built next to $PM"
 
-check() {  # check ROOT: prints the offending titles, exit 1 if any
-  "$PY" - "$1" <<'PYEOF'
-import sys
-sys.path.insert(0, sys.argv[1] + "/tests/cli")
-from proof_titles import test_titles
-bad = [t for t in test_titles(sys.argv[1]) if ";" in t]
-for t in bad:
-    print("title with ';' (never run by ctest):", t)
-print(len(bad), "bad titles")
-sys.exit(1 if bad else 0)
-PYEOF
-}
-check "$ROOT" || fail "test titles with ';' are not run by ctest"
-# Negative control: a tree with such a title is rejected and the title named.
-mkdir -p "$WORK/tests/x" "$WORK/tests/cli"
-cp "$CLI_DIR/proof_titles.py" "$WORK/tests/cli/"
-echo 'TEST_CASE("a; b") {}' > "$WORK/tests/x/t.cpp"
-if check "$WORK" > "$WORK/neg.out"; then
-  fail "the check accepted a title with ';'"
+title="$("$TEST_CORE" --list-test-cases 2>/dev/null | sed -n 's/^\[doctest\] //;t;p' | grep -v '^=\+$' | grep -m1 .)"
+[ -n "$title" ] || fail "test_core lists no test case"
+"$TEST_CORE" "--test-case=${title//,/\\,}" > "$WORK/one.out" 2>&1 || fail "the listed title '$title' does not run"
+grep -q "test cases: *1 | *1 passed" "$WORK/one.out" || fail "the listed title '$title' did not run exactly one case"
+if "$TEST_CORE" "--test-case=no such title 7f3c" > "$WORK/none.out" 2>&1; then
+  fail "a --test-case filter that selects nothing passed"
 fi
-grep -q 'a; b' "$WORK/neg.out" || fail "the check did not name the title"
+grep -q "no test case matches" "$WORK/none.out" || fail "the empty filter was not named"
 finish
